@@ -1,0 +1,33 @@
+# The skeleton: the framework (built once, as caustic_core) and the student's `trace`.
+# It builds on its own (cmake -S skeleton -B build) or as part of the whole repository.
+cmake_minimum_required(VERSION 3.25)
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  project(caustic-skeleton LANGUAGES CXX)
+  if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release)
+  endif()
+endif()
+
+include(cmake/caustic_dependencies.cmake)
+include(cmake/caustic_solution.cmake)
+
+# Framework files that never call student code.
+add_library(caustic_core STATIC
+  framework/camera.cpp
+  framework/cli_options.cpp
+  framework/image_io.cpp
+  framework/material_coefficients.cpp
+  framework/progress_bar.cpp
+  framework/random.cpp
+  framework/render_counters.cpp
+  framework/render_loop.cpp
+  framework/scene_parser.cpp
+  framework/scene_lexer.cpp
+  framework/scene_reader.cpp
+  framework/scene_vocabulary.cpp)
+target_include_directories(caustic_core PUBLIC framework)
+target_link_libraries(caustic_core
+  PUBLIC glm::glm Threads::Threads caustic_warnings
+  PRIVATE Boost::program_options OpenEXR::OpenEXR PNG::PNG)
+
+caustic_add_solution(NAME skeleton DIR "${CMAKE_CURRENT_SOURCE_DIR}/student" EXECUTABLE trace)

@@ -1,0 +1,30 @@
+#include "integrator_factory.h"
+
+#include "path_integrator.h"
+
+#include <stdexcept>
+
+namespace caustic {
+
+MethodPlan planMethod(const CommandLine& line)
+{
+    MethodPlan plan;
+    if (line.method == "photon") {
+        plan.passes = line.passes.value_or(8);
+        plan.samplesPerEstimate = line.spp;
+    } else if (line.passes) {
+        plan.passes = *line.passes;
+        plan.samplesPerEstimate = line.spp;
+    } else {
+        plan.estimatesPerPass = line.spp;
+    }
+    return plan;
+}
+
+std::unique_ptr<Integrator> makeIntegrator(const CommandLine& line, const Scene& scene)
+{
+    if (line.method == "path") return std::make_unique<PathIntegrator>(scene);
+    throw std::runtime_error("--method " + line.method + " is not available in this build yet");
+}
+
+}  // namespace caustic

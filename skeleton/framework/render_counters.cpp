@@ -1,0 +1,11 @@
+#include "render_counters.h"
+
+namespace caustic {
+
+RenderCounters& threadCounters()
+{
+    thread_local RenderCounters counters;
+    return counters;
+}
+
+}  // namespace caustic

@@ -1,0 +1,20 @@
+// Sampling routines. The bodies are yours: see sampling.cpp in your solution folder.
+#pragma once
+
+#include "vector_math.h"
+
+namespace caustic {
+
+// TODO(A1.1) lives in sampling.cpp: a direction on the hemisphere around the unit vector
+// `normal`, distributed with density cos(theta) / pi per unit solid angle, from two
+// uniform numbers u1, u2 in [0, 1).
+Vec3 sampleCosineHemisphere(const Vec3& normal, double u1, double u2);
+
+// The density of sampleCosineHemisphere, per unit solid angle (framework: for tests).
+inline double cosineHemispherePdf(const Vec3& normal, const Vec3& direction)
+{
+    const double cosine = glm::dot(normal, direction);
+    return cosine > 0.0 ? cosine * kInvPi : 0.0;
+}
+
+}  // namespace caustic

@@ -1,0 +1,168 @@
+// Scenes with a known answer, rendered through the whole path tracer (A1.1 - A1.5).
+// Each statistical check is a t-test at family-wise false-failure rate 1% per test case
+// (Sidak over channels and points); exact checks have no randomness to hide behind.
+#include "../support/scene_fixture.h"
+#include "../support/statistics.h"
+#include "lights.h"
+#include "path_integrator.h"
+#include "render_loop.h"
+
+#include <catch2/catch.hpp>
+
+using namespace caustic;
+
+namespace {
+
+// A closed cube [-1, 1]^3 of six squares, every face emitting `emitted` inward and
+// reflecting `albedo` diffusely; `inside` adds shapes. Camera at the centre, looking -z.
+std::string furnaceScene(double emitted, double albedo, const std::string& inside)
+{
+    const std::string material = "material = { emissive = (" + std::to_string(emitted) + ", " +
+                                 std::to_string(emitted) + ", " + std::to_string(emitted) + "); diffuse = (" +
+                                 std::to_string(albedo) + ", " + std::to_string(albedo) + ", " +
+                                 std::to_string(albedo) + "); };";
+    auto face = [&](const std::string& placement) {
+        return placement + "scale(2, square { " + material + " }))) \n";
+    };
+    const std::string halfPi = "1.5707963267948966", pi = "3.141592653589793";
+    return "SBT-raytracer 1.0\n"
+           "camera { position = (0, 0, 0.5); viewdir = (0, 0, -1); updir = (0, 1, 0); fov = 90; }\n" +
+           face("translate(0, -1, 0, rotate(1, 0, 0, -" + halfPi + ", ") +
+           face("translate(0, 1, 0, rotate(1, 0, 0, " + halfPi + ", ") +
+           face("translate(0, 0, -1, rotate(0, 1, 0, 0, ") +
+           face("translate(0, 0, 1, rotate(0, 1, 0, " + pi + ", ") +
+           face("translate(-1, 0, 0, rotate(0, 1, 0, " + halfPi + ", ") +
+           face("translate(1, 0, 0, rotate(0, 1, 0, -" + halfPi + ", ") + inside;
+}
+
+const std::string kGlassSphere =
+    "translate(0.1, -0.2, -0.3, scale(0.45, sphere { material = { transmissive = (1, 1, 1); index = 1.5; }; })) \n";
+const std::string kMirrorSphere =
+    "translate(-0.4, 0.3, -0.5, scale(0.3, sphere { material = { reflective = (1, 1, 1); }; })) \n";
+
+Film renderScene(const Scene& scene, int size, int spp)
+{
+    const Camera camera(scene.cameraDescription(), size, size);
+    PathIntegrator integrator(scene);
+    RenderSettings settings;
+    settings.seed = testing::testSeed();
+    settings.estimatesPerPass = spp;
+    Film film(size, size);
+    render(camera, integrator, settings, film);
+    return film;
+}
+
+// Each pixel's mean is an independent, identically distributed estimate of the radiance.
+void checkUniformRadiance(const Film& film, double expected)
+{
+    const double level = testing::sidakLevel(0.01, 3);
+    for (int c = 0; c < 3; ++c) {
+        testing::RunningStatistics pixels;
+        for (int y = 0; y < film.height(); ++y)
+            for (int x = 0; x < film.width(); ++x) pixels.add(film.pixel(x, y).mean()[c]);
+        INFO("channel " << c << ": mean " << pixels.mean << " +- " << pixels.standardError() << ", expected "
+                        << expected);
+        CHECK(testing::tTestPValue(pixels, expected) > level);
+    }
+}
+
+// Irradiance at the origin (normal +y) from a Lambertian emitter of radiance 1 covering
+// [0, a] x [0, b] in the plane y = h: pi times the form factor, corner on the axis.
+double cornerIrradiance(double a, double b, double h)
+{
+    const double x = a / h, y = b / h;
+    const double sx = std::sqrt(1 + x * x), sy = std::sqrt(1 + y * y);
+    return 0.5 * (x / sx * std::atan(y / sx) + y / sy * std::atan(x / sy));
+}
+
+// ... and from [x0, x1] x [z0, z1], by inclusion-exclusion of corner rectangles.
+double rectangleIrradiance(double x0, double x1, double z0, double z1, double h)
+{
+    auto signedCorner = [&](double x, double z) {
+        return (x < 0 ? -1.0 : 1.0) * (z < 0 ? -1.0 : 1.0) * cornerIrradiance(std::abs(x), std::abs(z), h);
+    };
+    return signedCorner(x1, z1) - signedCorner(x0, z1) - signedCorner(x1, z0) + signedCorner(x0, z0);
+}
+
+}  // namespace
+
+TEST_CASE("A1.5 furnace: emitting diffuse walls give radiance Le / (1 - kd) everywhere", "[statistical][A1.5]")
+{
+    // Le = 0.5, kd = 0.5: L = 0.5 + 0.5 L, so L = 1.
+    const auto scene = testing::sceneFromText(furnaceScene(0.5, 0.5, ""));
+    checkUniformRadiance(renderScene(*scene, 24, 16), 1.0);
+}
+
+TEST_CASE("A1.5 furnace: a glass and a mirror sphere in a pure emitter are invisible (exact)", "[unit][A1.5]")
+{
+    // Walls emit 1 and reflect nothing: every path ends on a wall and sees exactly 1.
+    const auto scene = testing::sceneFromText(furnaceScene(1.0, 0.0, kGlassSphere + kMirrorSphere));
+    const Film film = renderScene(*scene, 24, 8);
+    double worst = 0.0;
+    for (int y = 0; y < film.height(); ++y)
+        for (int x = 0; x < film.width(); ++x)
+            worst = std::max(worst, maxComponent(glm::abs(film.pixel(x, y).mean() - Radiance(1.0))));
+    CHECK(worst < 1e-12);
+}
+
+TEST_CASE("A1.5 furnace: a glass sphere in a diffuse furnace is invisible (shadow rays and caustic paths)",
+          "[statistical][A1.5]")
+{
+    // Shadow rays stop at the glass; the light they miss must come back through paths that
+    // pass the glass and hit an emitter. Any double counting or loss shows as L != 1.
+    const auto scene = testing::sceneFromText(furnaceScene(0.5, 0.5, kGlassSphere + kMirrorSphere));
+    checkUniformRadiance(renderScene(*scene, 24, 16), 1.0);
+}
+
+TEST_CASE("A1.2 irradiance under a square light matches the closed form (t-test)", "[statistical][A1.2]")
+{
+    // A light of radiance Le = 3 over [-0.25, 0.25]^2 at y = 1, facing down; a floor point
+    // P = (px, 0, pz) with normal +y receives E = Le * rectangleIrradiance(...).
+    const auto scene = testing::sceneFromText(R"(SBT-raytracer 1.0
+translate(0, 1, 0, rotate(1, 0, 0, 1.5707963267948966, scale(0.5,
+    square { material = { emissive = (3, 3, 3); }; }))))");
+    const Light& light = *scene->lights().at(0);
+    const std::vector<Vec3> points = {Vec3(0, 0, 0), Vec3(0.2, 0, -0.1), Vec3(1.5, 0, 0.7), Vec3(0.1, 0.9, 0.0)};
+    const double level = testing::sidakLevel(0.01, int(points.size()));
+    for (const Vec3& P : points) {
+        const double h = 1.0 - P.y;
+        const double expected = 3.0 * rectangleIrradiance(-0.25 - P.x, 0.25 - P.x, -0.25 - P.z, 0.25 - P.z, h);
+        testing::RunningStatistics irradiance;
+        testing::forEachSample(testing::testSeed(), 20000, [&](long long) {
+            const LightInformation info = light.getAllLightInformation(P);
+            irradiance.add(info.attenuation.x * std::max(0.0, info.direction.y));
+        });
+        INFO("P = (" << P.x << ", " << P.y << ", " << P.z << "): estimate " << irradiance.mean << " +- "
+                     << irradiance.standardError() << ", closed form " << expected);
+        CHECK(testing::tTestPValue(irradiance, expected) > level);
+    }
+}
+
+TEST_CASE("A1.2 area light: no light behind its emitting face / and shadows are cast", "[unit][A1.2]")
+{
+    const auto scene = testing::sceneFromText(R"(SBT-raytracer 1.0
+translate(0, 1, 0, rotate(1, 0, 0, 1.5707963267948966, scale(0.5,
+    square { material = { emissive = (3, 3, 3); }; })))
+translate(0, 0.5, 0, scale(0.1, sphere { material = { diffuse = (0.5, 0.5, 0.5); }; }))
+)");
+    const Light& light = *scene->lights().at(0);
+    testing::forEachSample(testing::testSeed(), 1000, [&](long long) {
+        REQUIRE(isBlack(light.getAllLightInformation(Vec3(0.1, 2.0, 0.0)).attenuation));  // above: back face
+        // Straight below the occluder, the light subtends less than the sphere's shadow cone.
+        REQUIRE(isBlack(light.getAllLightInformation(Vec3(0.0, 0.3, 0.0)).attenuation));
+    });
+}
+
+TEST_CASE("lights: a point light gives intensity / d^2 (exact)", "[unit][lights]")
+{
+    const auto scene = testing::sceneFromText(R"(SBT-raytracer 1.0
+point_light { position = (0, 2, 0); color = (4, 8, 12); }
+)");
+    const Light& light = *scene->lights().at(0);
+    testing::forEachSample(1, 1, [&](long long) {
+        const LightInformation info = light.getAllLightInformation(Vec3(0, 0, 0));
+        CHECK(glm::length(info.direction - Vec3(0, 1, 0)) < 1e-12);
+        CHECK(info.attenuation.x == Approx(1.0));
+        CHECK(info.attenuation.z == Approx(3.0));
+    });
+}
