@@ -17,17 +17,19 @@ add_library(caustic_core STATIC
   framework/cli_options.cpp
   framework/image_io.cpp
   framework/material_coefficients.cpp
+  framework/not_implemented.cpp
+  framework/photon_map.cpp
   framework/progress_bar.cpp
   framework/random.cpp
-  framework/render_counters.cpp
   framework/render_loop.cpp
   framework/scene_parser.cpp
+  framework/scene_blocks.cpp
   framework/scene_lexer.cpp
   framework/scene_reader.cpp
   framework/scene_vocabulary.cpp)
 target_include_directories(caustic_core PUBLIC framework)
 target_link_libraries(caustic_core
   PUBLIC glm::glm Threads::Threads caustic_warnings
-  PRIVATE Boost::program_options OpenEXR::OpenEXR PNG::PNG)
+  PRIVATE Boost::program_options OpenEXR::OpenEXR PNG::PNG nanoflann::nanoflann)
 
 caustic_add_solution(NAME skeleton DIR "${CMAKE_CURRENT_SOURCE_DIR}/student" EXECUTABLE trace)

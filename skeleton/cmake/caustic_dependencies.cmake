@@ -4,6 +4,7 @@ find_package(Boost 1.81 REQUIRED COMPONENTS program_options json)
 find_package(glm REQUIRED)
 find_package(OpenEXR 3 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(nanoflann REQUIRED)
 find_package(Threads REQUIRED)
 
 if(NOT TARGET caustic_warnings)

@@ -1,6 +1,7 @@
 #include "integrator_factory.h"
 
 #include "path_integrator.h"
+#include "photon_integrator.h"
 
 #include <stdexcept>
 
@@ -24,6 +25,16 @@ MethodPlan planMethod(const CommandLine& line)
 std::unique_ptr<Integrator> makeIntegrator(const CommandLine& line, const Scene& scene)
 {
     if (line.method == "path") return std::make_unique<PathIntegrator>(scene);
+    if (line.method == "photon") {
+        PhotonSettings settings;
+        settings.globalPhotons = line.globalPhotons;
+        settings.causticPhotons = line.causticPhotons;
+        settings.lookup.nearestPhotons = line.nearestPhotons;
+        settings.lookup.maxRadius = line.maxRadius;
+        settings.gatherRays = line.gatherRays;
+        settings.seed = line.seed;
+        return std::make_unique<PhotonIntegrator>(scene, settings);
+    }
     throw std::runtime_error("--method " + line.method + " is not available in this build yet");
 }
 

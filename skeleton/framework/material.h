@@ -20,6 +20,18 @@ struct PathState {
     PathState afterDiffuseBounce() const { return PathState{depth + 1, false}; }
 };
 
+// The outcome of the Russian roulette at a surface: which lobe was chosen, the ray that
+// continues the path, and the weight the path's value is multiplied by (coefficient /
+// probability of the choice; BRDF * cos / pdf is folded in for the diffuse lobe).
+struct Scatter {
+    enum class Kind { Absorbed, Mirror, Dielectric, Diffuse };
+    Kind kind = Kind::Absorbed;
+    Ray ray;
+    Vec3 weight{0.0};
+
+    bool isSpecular() const { return kind == Kind::Mirror || kind == Kind::Dielectric; }
+};
+
 class Material {
 public:
     explicit Material(const MaterialDescription& description);
@@ -41,6 +53,10 @@ public:
     double diffuseProbability = 0.0;
 
     bool isEmissive() const { return !isBlack(ke); }
+
+    // The Russian roulette at `hit` for a ray arriving along `ray` (the student's task;
+    // eye paths and photon paths both use it).
+    Scatter scatter(const Ray& ray, const Hit& hit) const;
 
     // Radiance leaving the hit point towards ray.origin (the student's main task).
     Radiance shade(const RayTracer& tracer, const Ray& ray, const Hit& hit,

@@ -18,7 +18,8 @@ struct RenderCounters {
     }
 };
 
-// This thread's counters.
-RenderCounters& threadCounters();
+// This thread's counters (an inline thread_local: one TLS access, no call, on the hot path).
+inline thread_local RenderCounters threadRenderCounters;
+inline RenderCounters& threadCounters() { return threadRenderCounters; }
 
 }  // namespace caustic

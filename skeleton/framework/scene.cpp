@@ -3,6 +3,7 @@
 #include "scene.h"
 
 #include "lights.h"
+#include "render_counters.h"
 
 #include <sstream>
 
@@ -105,6 +106,7 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& description)
 
 bool Scene::intersect(const Ray& ray, double tMin, double tMax, Hit& hit) const
 {
+    ++threadCounters().rays;
     int nearestSphere = -1, nearestSquare = -1;
     double nearest = tMax;
     for (std::size_t i = 0; i < spheres_.size(); ++i) {
@@ -140,6 +142,7 @@ bool Scene::intersect(const Ray& ray, double tMin, double tMax, Hit& hit) const
 
 bool Scene::occluded(const Vec3& from, const Vec3& to) const
 {
+    ++threadCounters().rays;
     const Vec3 offset = to - from;
     const double distance = glm::length(offset);
     if (distance == 0.0) return false;

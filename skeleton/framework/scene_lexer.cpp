@@ -12,9 +12,15 @@ namespace caustic {
 namespace {
 
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
-bool isIdentifierStart(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
+bool isIdentifierStart(char c)
+{
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+}
 bool isIdentifierChar(char c) { return isIdentifierStart(c) || isDigit(c); }
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+bool isSpace(char c)
+{
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
 bool isPunctuation(char c)
 {
     return c == '{' || c == '}' || c == '(' || c == ')' || c == ';' || c == '=' || c == ',';
@@ -51,7 +57,10 @@ std::string describeToken(const Token& token)
 {
     if (token.kind == TokenKind::End) return "end of file";
     if (token.kind == TokenKind::String) return printable(shorten(token.text));
-    return "'" + printable(shorten(token.text)) + "'";
+    std::string quoted(1, '\'');  // not "'" + temporary: GCC 12 -O3 warns falsely (bug 105329)
+    quoted += printable(shorten(token.text));
+    quoted += '\'';
+    return quoted;
 }
 
 SceneLexer::SceneLexer(std::string_view text, std::string fileLabel)
@@ -100,7 +109,9 @@ void SceneLexer::skipWhitespaceAndComments()
             advance();
             advance();
             while (pos_ < text_.size() && !(current() == '*' && lookAhead(1) == '/')) advance();
-            if (pos_ >= text_.size()) fail(line, column, "unterminated /* comment: no closing */ before the end of file");
+            if (pos_ >= text_.size()) {
+                fail(line, column, "unterminated /* comment: no closing */ before the end of file");
+            }
             advance();
             advance();
         } else {
@@ -127,19 +138,26 @@ void SceneLexer::readHeader()
 {
     skipWhitespaceAndComments();
     int line = line_, column = column_;
-    if (pos_ >= text_.size()) fail(line, column, "expected the header 'SBT-raytracer 1.0', found an empty file");
+    if (pos_ >= text_.size()) {
+        fail(line, column, "expected the header 'SBT-raytracer 1.0', found an empty file");
+    }
     const std::string magic = readWord();
     if (magic != "SBT-raytracer") {
-        fail(line, column, "expected the header 'SBT-raytracer 1.0' at the start of the file, found '" +
-                               printable(shorten(magic)) + "'");
+        fail(line, column,
+             "expected the header 'SBT-raytracer 1.0' at the start of the file, found '" +
+                 printable(shorten(magic)) + "'");
     }
     skipWhitespaceAndComments();
     line = line_;
     column = column_;
-    if (pos_ >= text_.size()) fail(line, column, "unexpected end of file: expected '1.0' after 'SBT-raytracer'");
+    if (pos_ >= text_.size()) {
+        fail(line, column, "unexpected end of file: expected '1.0' after 'SBT-raytracer'");
+    }
     const std::string version = readWord();
     if (version != "1.0") {
-        fail(line, column, "expected version '1.0' after 'SBT-raytracer', found '" + printable(shorten(version)) + "'");
+        fail(line, column,
+             "expected version '1.0' after 'SBT-raytracer', found '" + printable(shorten(version)) +
+                 "'");
     }
 }
 
@@ -168,9 +186,12 @@ Token SceneLexer::lexToken()
     if (pos_ >= text_.size()) return token;  // End
 
     const char c = current();
-    const bool signedNumber = (c == '-' || c == '+') &&
-                              (isDigit(lookAhead(1)) || (lookAhead(1) == '.' && isDigit(lookAhead(2))));
-    if (isDigit(c) || (c == '.' && isDigit(lookAhead(1))) || signedNumber) return lexNumber(token.line, token.column);
+    const bool signedNumber =
+        (c == '-' || c == '+') &&
+        (isDigit(lookAhead(1)) || (lookAhead(1) == '.' && isDigit(lookAhead(2))));
+    if (isDigit(c) || (c == '.' && isDigit(lookAhead(1))) || signedNumber) {
+        return lexNumber(token.line, token.column);
+    }
 
     if (isIdentifierStart(c)) {
         token.kind = TokenKind::Identifier;
@@ -189,7 +210,9 @@ Token SceneLexer::lexToken()
             token.text += current();
             advance();
         }
-        if (current() != '"') fail(token.line, token.column, "unterminated string: no closing '\"' on this line");
+        if (current() != '"') {
+            fail(token.line, token.column, "unterminated string: no closing '\"' on this line");
+        }
         token.text += current();
         advance();
         return token;
@@ -212,7 +235,8 @@ Token SceneLexer::lexNumber(int line, int column)
         while (isDigit(current())) advance();
     }
     if ((current() == 'e' || current() == 'E') &&
-        (isDigit(lookAhead(1)) || ((lookAhead(1) == '-' || lookAhead(1) == '+') && isDigit(lookAhead(2))))) {
+        (isDigit(lookAhead(1)) ||
+         ((lookAhead(1) == '-' || lookAhead(1) == '+') && isDigit(lookAhead(2))))) {
         advance();
         if (current() == '-' || current() == '+') advance();
         while (isDigit(current())) advance();
@@ -220,7 +244,9 @@ Token SceneLexer::lexNumber(int line, int column)
     // "1.0.0", "2x" or "1e" are typos, not a number followed by something else.
     if (isIdentifierChar(current()) || current() == '.') {
         while (isIdentifierChar(current()) || current() == '.') advance();
-        fail(line, column, "malformed number '" + printable(shorten(std::string(text_.substr(start, pos_ - start)))) + "'");
+        fail(line, column,
+             "malformed number '" +
+                 printable(shorten(std::string(text_.substr(start, pos_ - start)))) + "'");
     }
 
     Token token;
@@ -236,7 +262,9 @@ Token SceneLexer::lexNumber(int line, int column)
     double value = 0.0;
     const auto [end, error] = std::from_chars(first, last, value);
     if (error != std::errc() || end != last || !std::isfinite(value)) {
-        fail(line, column, "number '" + shorten(token.text) + "' is out of the range of a double (too large or too small)");
+        fail(line, column,
+             "number '" + shorten(token.text) +
+                 "' is out of the range of a double (too large or too small)");
     }
     token.number = negative ? -value : value;
     return token;

@@ -1,10 +1,11 @@
 // A recursive-descent parser for the .ray subset in handouts/scene-format.md.
 //
 // Tokens come from scene_lexer.h, typed values from scene_reader.h, the accepted names from
-// scene_vocabulary.h; this file holds the grammar and the checks on values. Every check
-// happens as soon as the value is read, so an error points at the token that caused it.
+// scene_vocabulary.h and the contents of camera, point_light and material blocks from
+// scene_blocks.h; this file holds the structure of a scene: items, transforms and shapes.
 #include "scene_parser.h"
 
+#include "scene_blocks.h"
 #include "scene_reader.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -21,28 +22,18 @@ namespace caustic {
 
 namespace {
 
-constexpr int kMaxNesting = 256;            // deeper nesting is a mistake; also bounds the recursion
-constexpr double kEnergyTolerance = 1e-9;   // kd + kr + kt may exceed 1 by rounding only
+constexpr int kMaxNesting = 256;  // deeper nesting is a mistake; also bounds the recursion
 constexpr double kSingularTolerance = 1e-10;
-constexpr double kParallelTolerance = 1e-9;
-const char* const kChannels[3] = {"red", "green", "blue"};
-const std::string kSceneItemList = "a scene item (camera, point_light, sphere, square, translate, scale, rotate, transform)";
-const std::string kChildList = "a shape (sphere, square) or a transform (translate, scale, rotate, transform)";
+const std::string kSceneItemList =
+    "a scene item (camera, point_light, sphere, square, translate, scale, rotate, transform)";
+const std::string kChildList =
+    "a shape (sphere, square) or a transform (translate, scale, rotate, transform)";
 
 std::string formatLocation(const SourceLocation& where)
 {
     if (where.line <= 0) return where.file;
     return where.file + ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
 }
-
-// Divides by the largest component first so that squaring cannot overflow.
-glm::dvec3 safeNormalize(const glm::dvec3& v)
-{
-    const double largest = std::max(std::abs(v.x), std::max(std::abs(v.y), std::abs(v.z)));
-    return glm::normalize(v / largest);
-}
-
-bool isZero(const glm::dvec3& v) { return v.x == 0.0 && v.y == 0.0 && v.z == 0.0; }
 
 bool allFinite(const glm::dmat4& m)
 {
@@ -77,7 +68,10 @@ bool invertible(const glm::dmat4& m)
 
 class Parser {
 public:
-    Parser(std::string_view text, const std::string& fileLabel) : reader_(text, fileLabel) { scene_.file = fileLabel; }
+    Parser(std::string_view text, const std::string& fileLabel) : reader_(text, fileLabel)
+    {
+        scene_.file = fileLabel;
+    }
 
     SceneDescription parse()
     {
@@ -94,9 +88,15 @@ private:
         const auto item = canonicalWord(sceneItemWords(), word.text);
         if (!item) reader_.fail(word, rejectionMessage(sceneItemWords(), word.text));
         if (*item == "camera") {
-            parseCamera(word);
+            if (scene_.cameraGiven) {
+                reader_.fail(word, "a scene has at most one camera; the first is at " +
+                                       positionText(firstCamera_));
+            }
+            scene_.camera = readCameraBlock(reader_, word);
+            scene_.cameraGiven = true;
+            firstCamera_ = word;
         } else if (*item == "point_light") {
-            parsePointLight(word);
+            scene_.pointLights.push_back(readPointLightBlock(reader_, word));
         } else {
             parseNode(word, glm::dmat4(1.0), 0);
         }
@@ -120,7 +120,10 @@ private:
         const Token start = reader_.peek();
         const double factor = reader_.readNumber(what);
         if (factor == 0.0) reader_.fail(start, "scale factor 0 flattens the shape; not supported");
-        if (factor < 0.0) reader_.fail(start, "negative scale factor " + formatNumber(factor) + " mirrors the shape; not supported");
+        if (factor < 0.0) {
+            reader_.fail(start, "negative scale factor " + formatNumber(factor) +
+                                    " mirrors the shape; not supported");
+        }
         return factor;
     }
 
@@ -134,7 +137,10 @@ private:
 
     void parseTransform(const Token& keyword, const glm::dmat4& toWorld, int depth)
     {
-        if (depth >= kMaxNesting) reader_.fail(keyword, "transforms are nested more than " + std::to_string(kMaxNesting) + " deep");
+        if (depth >= kMaxNesting) {
+            reader_.fail(keyword, "transforms are nested more than " + std::to_string(kMaxNesting) +
+                                      " deep");
+        }
         reader_.expectSymbol('(', "after '" + keyword.text + "'");
         glm::dmat4 local(1.0);
         if (keyword.text == "translate") {
@@ -167,20 +173,33 @@ private:
         }
 
         const glm::dmat4 composed = toWorld * local;  // outside-in: world = T_outer * T_inner
-        if (!allFinite(composed)) reader_.fail(keyword, "the accumulated transform overflows (a number is too large)");
-        if (nearlySingular(composed)) reader_.fail(keyword, "the accumulated transform is singular: it flattens the shape");
+        if (!allFinite(composed)) {
+            reader_.fail(keyword, "the accumulated transform overflows (a number is too large)");
+        }
+        if (nearlySingular(composed)) {
+            reader_.fail(keyword, "the accumulated transform is singular: it flattens the shape");
+        }
         if (!invertible(composed)) {
-            reader_.fail(keyword, "the accumulated transform cannot be inverted in double precision (a scale is too small or too large)");
+            reader_.fail(keyword, "the accumulated transform cannot be inverted in double "
+                                  "precision (a scale is too small or too large)");
         }
 
         const Token child = reader_.next();
-        if (child.kind != TokenKind::Identifier) reader_.failExpected(child, kChildList + " inside '" + keyword.text + "'");
-        if (!canonicalWord(childWords(), child.text)) reader_.fail(child, rejectionMessage(childWords(), child.text));
+        if (child.kind != TokenKind::Identifier) {
+            reader_.failExpected(child, kChildList + " inside '" + keyword.text + "'");
+        }
+        if (!canonicalWord(childWords(), child.text)) {
+            reader_.fail(child, rejectionMessage(childWords(), child.text));
+        }
         parseNode(child, composed, depth + 1);
 
         const Token close = reader_.next();
-        const std::string expected = "')' to close '" + keyword.text + "' opened at " + positionText(keyword);
-        if (isSymbol(close, ',')) reader_.fail(close, "expected " + expected + ", found ','; a transform wraps exactly one child");
+        const std::string expected =
+            "')' to close '" + keyword.text + "' opened at " + positionText(keyword);
+        if (isSymbol(close, ',')) {
+            reader_.fail(close, "expected " + expected +
+                                    ", found ','; a transform wraps exactly one child");
+        }
         if (!isSymbol(close, ')')) reader_.failExpected(close, expected);
     }
 
@@ -195,15 +214,20 @@ private:
             reader_.expectSymbol(',', "after " + what);
         }
         if (rows[3] != std::array<double, 4>{0.0, 0.0, 0.0, 1.0}) {
-            reader_.fail(lastRowStart, "the last row of a 'transform' matrix must be (0, 0, 0, 1); projective transforms are not supported");
+            reader_.fail(lastRowStart, "the last row of a 'transform' matrix must be (0, 0, 0, 1); "
+                                       "projective transforms are not supported");
         }
         glm::dmat4 m(1.0);
         for (int r = 0; r < 4; ++r) {
-            for (int c = 0; c < 4; ++c) m[c][r] = rows[r][c];  // glm is column-major: m[column][row]
+            for (int c = 0; c < 4; ++c) m[c][r] = rows[r][c];  // glm: m[column][row]
         }
-        if (nearlySingular(m)) reader_.fail(keyword, "the 'transform' matrix is singular (or nearly so): it flattens the shape");
+        if (nearlySingular(m)) {
+            reader_.fail(keyword, "the 'transform' matrix is singular (or nearly so): it "
+                                  "flattens the shape");
+        }
         if (glm::determinant(glm::dmat3(m)) < 0.0) {
-            reader_.fail(keyword, "the 'transform' matrix has a negative determinant: it mirrors the shape; not supported");
+            reader_.fail(keyword, "the 'transform' matrix has a negative determinant: it mirrors "
+                                  "the shape; not supported");
         }
         return m;
     }
@@ -214,129 +238,12 @@ private:
         shape.kind = kind;
         shape.objectToWorld = toWorld;
         shape.where = reader_.locationOf(keyword);
-        reader_.readBlock(keyword, "after '" + keyword.text + "'", shapeKeys(), [&](const std::string&, const Token& key) {
-            shape.material = parseMaterial(key, kind);
-            return false;
-        });
+        reader_.readBlock(keyword, "after '" + keyword.text + "'", shapeKeys(),
+                          [&](const std::string&, const Token& key) {
+                              shape.material = readMaterialBlock(reader_, key, kind);
+                              return false;
+                          });
         scene_.shapes.push_back(shape);
-    }
-
-    MaterialDescription parseMaterial(const Token& materialKey, ShapeKind kind)
-    {
-        MaterialDescription material;
-        reader_.readBlock(materialKey, "after 'material ='", materialKeys(), [&](const std::string& key, const Token& keyToken) {
-            Token start;
-            const std::string what = "'" + key + "'";
-            if (key == "index") {
-                start = reader_.peek();
-                material.index = reader_.readNumber(what);
-                if (material.index < 1.0) {
-                    reader_.fail(start, "index of refraction must be >= 1, found " + formatNumber(material.index));
-                }
-                return true;
-            }
-            const glm::dvec3 value = reader_.readVector(what, start);
-            for (int c = 0; c < 3; ++c) {
-                if (value[c] < 0.0 || (key != "emissive" && value[c] > 1.0)) {
-                    reader_.fail(start, key + (key == "emissive" ? " must be >= 0" : " must be in [0, 1]") + " in each channel, found " +
-                                    formatNumber(value[c]) + " in the " + kChannels[c] + " channel");
-                }
-            }
-            if (key == "diffuse") material.diffuse = value;
-            if (key == "reflective") material.reflective = value;
-            if (key == "transmissive") material.transmissive = value;
-            if (key == "emissive") {
-                if (kind == ShapeKind::Sphere && !isZero(value)) {
-                    reader_.fail(keyToken, "only squares may emit light (area lights are emissive squares); a sphere's emissive must be (0, 0, 0)");
-                }
-                material.emissive = value;
-            }
-            return true;
-        });
-        for (int c = 0; c < 3; ++c) {
-            const double sum = material.diffuse[c] + material.reflective[c] + material.transmissive[c];
-            if (sum > 1.0 + kEnergyTolerance) {
-                reader_.fail(materialKey, "diffuse + reflective + transmissive exceeds 1 in the " + std::string(kChannels[c]) +
-                                      " channel: " + formatNumber(material.diffuse[c]) + " + " +
-                                      formatNumber(material.reflective[c]) + " + " + formatNumber(material.transmissive[c]) +
-                                      " = " + formatNumber(sum) + " (the surface would create energy)");
-            }
-        }
-        return material;
-    }
-
-    void parseCamera(const Token& keyword)
-    {
-        if (scene_.cameraGiven) {
-            reader_.fail(keyword, "a scene has at most one camera; the first is at " + positionText(firstCamera_));
-        }
-        CameraDescription camera;
-        Token viewStart, upStart;
-        bool upGiven = false;
-        reader_.readBlock(keyword, "after 'camera'", cameraKeys(), [&](const std::string& key, const Token&) {
-            Token start = reader_.peek();
-            const std::string what = "'" + key + "'";
-            if (key == "position") {
-                camera.position = reader_.readVector(what, start);
-            } else if (key == "viewdir") {
-                camera.viewDirection = reader_.readVector(what, viewStart);
-                if (isZero(camera.viewDirection)) reader_.fail(viewStart, "viewdir must not be (0, 0, 0)");
-            } else if (key == "updir") {
-                camera.upDirection = reader_.readVector(what, upStart);
-                upGiven = true;
-                if (isZero(camera.upDirection)) reader_.fail(upStart, "updir must not be (0, 0, 0)");
-            } else if (key == "fov") {
-                camera.fovDegrees = reader_.readNumber(what);
-                if (!(camera.fovDegrees > 0.0 && camera.fovDegrees < 180.0)) {
-                    reader_.fail(start, "fov is the vertical field of view in degrees and must be in (0, 180), found " +
-                                    formatNumber(camera.fovDegrees));
-                }
-            } else {
-                camera.aspectRatio = reader_.readNumber(what);
-                camera.aspectRatioGiven = true;
-                if (!(camera.aspectRatio > 0.0)) reader_.fail(start, "aspectratio must be > 0, found " + formatNumber(camera.aspectRatio));
-            }
-            return true;
-        });
-        const glm::dvec3 view = safeNormalize(camera.viewDirection), up = safeNormalize(camera.upDirection);
-        if (glm::length(glm::cross(view, up)) < kParallelTolerance) {
-            const std::string message = "updir " + formatVector(camera.upDirection) + " is parallel to viewdir " +
-                                        formatVector(camera.viewDirection) + "; the camera's roll would be undefined";
-            reader_.fail(upGiven ? upStart : (viewStart.line > 0 ? viewStart : keyword), upGiven ? message : message + " (give an updir)");
-        }
-        scene_.camera = camera;
-        scene_.cameraGiven = true;
-        firstCamera_ = keyword;
-    }
-
-    void parsePointLight(const Token& keyword)
-    {
-        PointLightDescription light;
-        light.where = reader_.locationOf(keyword);
-        reader_.readBlock(keyword, "after 'point_light'", pointLightKeys(), [&](const std::string& key, const Token& keyToken) {
-            Token start = reader_.peek();
-            const std::string what = "'" + keyToken.text + "'";
-            if (key == "position") {
-                light.position = reader_.readVector(what, start);
-            } else if (key == "color") {
-                light.color = reader_.readVector(what, start);
-                for (int c = 0; c < 3; ++c) {
-                    if (light.color[c] < 0.0) reader_.fail(start, keyToken.text + " must be >= 0 in each channel, found " +
-                                                              formatNumber(light.color[c]) + " in the " + kChannels[c] + " channel");
-                }
-            } else {
-                const double coefficient = reader_.readNumber(what);
-                if (coefficient < 0.0) reader_.fail(start, key + " must be >= 0, found " + formatNumber(coefficient));
-                if (key == "constant_attenuation_coeff") light.constantAttenuation = coefficient;
-                if (key == "linear_attenuation_coeff") light.linearAttenuation = coefficient;
-                if (key == "quadratic_attenuation_coeff") light.quadraticAttenuation = coefficient;
-            }
-            return true;
-        });
-        if (light.constantAttenuation == 0.0 && light.linearAttenuation == 0.0 && light.quadraticAttenuation == 0.0) {
-            reader_.fail(keyword, "the attenuation coefficients of a point_light must not all be 0 (the irradiance would be infinite)");
-        }
-        scene_.pointLights.push_back(light);
     }
 
     SceneReader reader_;
@@ -370,7 +277,10 @@ SceneDescription parseSceneFile(const std::filesystem::path& path)
 
     errno = 0;
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw cannotOpen(errno != 0 ? std::generic_category().message(errno) : "it could not be opened for reading");
+    if (!in) {
+        throw cannotOpen(errno != 0 ? std::generic_category().message(errno)
+                                    : "it could not be opened for reading");
+    }
     std::ostringstream contents;
     contents << in.rdbuf();
     if (in.bad()) throw cannotOpen("reading it failed");

@@ -2,6 +2,8 @@
 
 #include "scene_parser.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <set>
 
@@ -20,7 +22,10 @@ bool isNonFiniteWord(const Token& token)
     return word == "nan" || word == "inf" || word == "infinity";
 }
 
-std::string positionText(const Token& token) { return std::to_string(token.line) + ":" + std::to_string(token.column); }
+std::string positionText(const Token& token)
+{
+    return std::to_string(token.line) + ":" + std::to_string(token.column);
+}
 
 std::string formatNumber(double value)
 {
@@ -31,7 +36,18 @@ std::string formatNumber(double value)
 
 std::string formatVector(const glm::dvec3& v)
 {
-    return "(" + formatNumber(v.x) + ", " + formatNumber(v.y) + ", " + formatNumber(v.z) + ")";
+    std::string text(1, '(');  // not "(" + temporary: GCC 12 -O3 warns falsely (bug 105329)
+    text += formatNumber(v.x) + ", " + formatNumber(v.y) + ", " + formatNumber(v.z) + ")";
+    return text;
+}
+
+bool isZero(const glm::dvec3& v) { return v.x == 0.0 && v.y == 0.0 && v.z == 0.0; }
+
+// Divides by the largest component first so that squaring cannot overflow or underflow.
+glm::dvec3 safeNormalize(const glm::dvec3& v)
+{
+    const double largest = std::max(std::abs(v.x), std::max(std::abs(v.y), std::abs(v.z)));
+    return glm::normalize(v / largest);
 }
 
 void SceneReader::fail(const Token& token, const std::string& message) const
@@ -48,7 +64,10 @@ void SceneReader::failExpected(const Token& found, const std::string& expected) 
 Token SceneReader::expectSymbol(char symbol, const std::string& context)
 {
     Token token = lexer_.next();
-    if (!isSymbol(token, symbol)) failExpected(token, "'" + std::string(1, symbol) + "' " + context);
+    if (!isSymbol(token, symbol)) {
+        const char quoted[] = {'\'', symbol, '\'', ' ', '\0'};
+        failExpected(token, quoted + context);
+    }
     return token;
 }
 
@@ -59,7 +78,8 @@ double SceneReader::readNumber(const std::string& what)
     // The lexer never produces a non-finite Number, so "nan", "inf" and "-inf" end up here.
     const bool sign = isSymbol(token, '-') || isSymbol(token, '+');
     if (isNonFiniteWord(token) || (sign && isNonFiniteWord(lexer_.peek()))) {
-        fail(token, "expected a number for " + what + ", found " + describeToken(token) + ": NaN and infinity are not allowed");
+        fail(token, "expected a number for " + what + ", found " + describeToken(token) +
+                        ": NaN and infinity are not allowed");
     }
     failExpected(token, "a number for " + what);
 }
@@ -74,7 +94,8 @@ std::array<double, N> SceneReader::readTuple(const std::string& what, Token& sta
         values[i] = readNumber(component);
         if (i + 1 < N) expectSymbol(',', "after " + component);
     }
-    expectSymbol(')', "after the last component of " + what + " (it has exactly " + std::to_string(N) + ")");
+    expectSymbol(')', "after the last component of " + what + " (it has exactly " +
+                          std::to_string(N) + ")");
     return values;
 }
 
@@ -84,24 +105,33 @@ glm::dvec3 SceneReader::readVector(const std::string& what, Token& start)
     return {v[0], v[1], v[2]};
 }
 
-std::array<double, 4> SceneReader::readRow(const std::string& what, Token& start) { return readTuple<4>(what, start); }
+std::array<double, 4> SceneReader::readRow(const std::string& what, Token& start)
+{
+    return readTuple<4>(what, start);
+}
 
-void SceneReader::readBlock(const Token& owner, const std::string& openContext, const Vocabulary& keys,
-                            const ValueHandler& handleValue)
+void SceneReader::readBlock(const Token& owner, const std::string& openContext,
+                            const Vocabulary& keys, const ValueHandler& handleValue)
 {
     expectSymbol('{', openContext);
     std::set<std::string> seen;
     for (;;) {
         const Token key = lexer_.next();
         if (isSymbol(key, '}')) return;
-        const std::string closing = "'}' to close '" + owner.text + "' opened at " + positionText(owner);
-        if (key.kind != TokenKind::Identifier) failExpected(key, "a " + keys.what + " or " + closing);
+        const std::string closing =
+            "'}' to close '" + owner.text + "' opened at " + positionText(owner);
+        if (key.kind != TokenKind::Identifier) {
+            failExpected(key, "a " + keys.what + " or " + closing);
+        }
         // A scene item here almost always means the '}' was forgotten, not a misspelt key.
-        if (!canonicalWord(keys, key.text) && canonicalWord(sceneItemWords(), key.text)) failExpected(key, closing);
+        if (!canonicalWord(keys, key.text) && canonicalWord(sceneItemWords(), key.text)) {
+            failExpected(key, closing);
+        }
         const auto canonical = canonicalWord(keys, key.text);
         if (!canonical) fail(key, rejectionMessage(keys, key.text));
         if (!seen.insert(*canonical).second) {
-            fail(key, "duplicate " + keys.what + " '" + key.text + "' in '" + owner.text + "'; each key may appear at most once");
+            fail(key, "duplicate " + keys.what + " '" + key.text + "' in '" + owner.text +
+                          "'; each key may appear at most once");
         }
         expectSymbol('=', "after '" + key.text + "'");
         if (handleValue(*canonical, key)) {

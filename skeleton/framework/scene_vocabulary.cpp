@@ -7,14 +7,15 @@ namespace caustic {
 
 namespace {
 
-const std::string kSubsetNote = "not supported by caustic (the supported subset is in handouts/scene-format.md)";
+const std::string kSubsetNote =
+    "not supported by caustic (the supported subset is in handouts/scene-format.md)";
 
 const std::vector<std::string> kTransforms = {"translate", "scale", "rotate", "transform"};
 const std::vector<std::string> kShapes = {"sphere", "square"};
 
 // Every SBT geometry and light caustic leaves out; named so the message can say so.
 const std::vector<std::string> kUnsupportedItems = {
-    "trimesh",       "polymesh",      "cone",       "cylinder",   "box",
+    "trimesh",           "polymesh",      "cone",       "cylinder",  "box",
     "directional_light", "ambient_light", "spot_light", "area_light"};
 
 std::vector<std::string> concat(std::vector<std::string> a, const std::vector<std::string>& b)
@@ -41,7 +42,9 @@ std::size_t editDistance(const std::string& a, const std::string& b)
         for (std::size_t j = 1; j <= b.size(); ++j) {
             const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
             d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+            }
         }
     }
     return d[a.size()][b.size()];
@@ -63,7 +66,8 @@ const Vocabulary& sceneItemWords()
         concat(concat({"camera", "point_light"}, kShapes), kTransforms),
         {},
         kUnsupportedItems,
-        {{"material", "a top-level 'material' is " + kSubsetNote + "; put 'material = { ... };' inside the shape"}}};
+        {{"material", "a top-level 'material' is " + kSubsetNote +
+                          "; put 'material = { ... };' inside the shape"}}};
     return words;
 }
 
@@ -81,16 +85,19 @@ const Vocabulary& childWords()
 
 const Vocabulary& cameraKeys()
 {
-    static const Vocabulary words{
-        "camera key", {"position", "viewdir", "updir", "fov", "aspectratio"}, {}, {"look_at", "lookat", "quaternion"}, {}};
+    static const Vocabulary words{"camera key",
+                                  {"position", "viewdir", "updir", "fov", "aspectratio"},
+                                  {},
+                                  {"look_at", "lookat", "quaternion"},
+                                  {}};
     return words;
 }
 
 const Vocabulary& pointLightKeys()
 {
     static const Vocabulary words{"point_light key",
-                                  {"position", "color", "constant_attenuation_coeff", "linear_attenuation_coeff",
-                                   "quadratic_attenuation_coeff"},
+                                  {"position", "color", "constant_attenuation_coeff",
+                                   "linear_attenuation_coeff", "quadratic_attenuation_coeff"},
                                   {{"colour", "color"}},
                                   {},
                                   {}};
@@ -158,13 +165,19 @@ std::string rejectionMessage(const Vocabulary& vocabulary, std::string_view word
     for (const auto& [hinted, message] : vocabulary.hints) {
         if (hinted == word) return message;
     }
-    const std::string quoted = "'" + std::string(word.substr(0, 40)) + (word.size() > 40 ? "...'" : "'");
-    if (std::find(vocabulary.unsupported.begin(), vocabulary.unsupported.end(), word) != vocabulary.unsupported.end()) {
+    std::string quoted(1, '\'');  // not "'" + temporary: GCC 12 -O3 warns falsely (bug 105329)
+    quoted += word.substr(0, 40);
+    quoted += word.size() > 40 ? "...'" : "'";
+    if (std::find(vocabulary.unsupported.begin(), vocabulary.unsupported.end(), word) !=
+        vocabulary.unsupported.end()) {
         return vocabulary.what + " " + quoted + " is " + kSubsetNote;
     }
     const std::string suggestion = closestWord(vocabulary, word);
-    if (!suggestion.empty()) return "unknown " + vocabulary.what + " " + quoted + "; did you mean '" + suggestion + "'?";
-    return "unknown " + vocabulary.what + " " + quoted + "; expected one of " + joined(vocabulary.valid);
+    if (!suggestion.empty()) {
+        return "unknown " + vocabulary.what + " " + quoted + "; did you mean '" + suggestion + "'?";
+    }
+    return "unknown " + vocabulary.what + " " + quoted + "; expected one of " +
+           joined(vocabulary.valid);
 }
 
 }  // namespace caustic

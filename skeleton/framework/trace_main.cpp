@@ -3,6 +3,7 @@
 #include "cli_options.h"
 #include "image_io.h"
 #include "integrator_factory.h"
+#include "not_implemented.h"
 #include "render_loop.h"
 #include "scene.h"
 #include "scene_parser.h"
@@ -92,6 +93,10 @@ int run(int argc, char** argv)
     metadata.numbers["badSamples"] = double(report.badSamples);
     metadata.numbers["truncatedPaths"] = double(report.counters.truncatedPaths);
     for (const auto& [name, value] : integrator->parameters()) metadata.numbers[name] = value;
+    // The skeleton's stubs that this render reached: the grader reads "not implemented" here.
+    std::string notImplemented;
+    for (const std::string& task : notImplementedTasks()) notImplemented += (notImplemented.empty() ? "" : " ") + task;
+    if (!notImplemented.empty()) metadata.text["notImplemented"] = notImplemented;
 
     const std::filesystem::path exrPath = writeResult(line->outputPath, film, metadata);
     std::filesystem::path pngPath = exrPath;
@@ -102,6 +107,8 @@ int run(int argc, char** argv)
         std::cerr << "caustic: warning: " << report.badSamples
                   << " samples had NaN, infinite or negative radiance; they were left out of the image "
                      "(the count is in the EXR header as badSamples)\n";
+    // Even with --quiet: a stub's black is not a result.
+    if (const std::string summary = notImplementedSummary(); !summary.empty()) std::cerr << "caustic: " << summary << '\n';
     if (!line->quiet) {
         std::printf("%s: %s, %dx%d, %s, %g spp in %.2f s (%.2f M samples/s, %.2f M rays/s)\n", programName.c_str(),
                     line->scenePath.c_str(), width, height, line->method.c_str(), metadata.numbers["spp"],

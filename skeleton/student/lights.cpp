@@ -1,16 +1,19 @@
+// lights.cpp: the lights' functions, and task A1.2 (area lights). This file is yours to edit.
+//
+// What you write: AreaLight::getDirection and AreaLight::getAttenuation, and whatever
+// your fix of lights.h's two-call problem needs (read the comment on AreaLight there
+// first). PointLight below is complete: use it as the example of what the functions return.
+//
+// How it is checked: see lights.h (the grader's tests whose names start with "A1.2").
 #include "lights.h"
 
+#include "not_implemented.h"
 #include "random.h"
 #include "scene.h"
 
 #include <limits>
 
 namespace caustic {
-
-LightInformation Light::getAllLightInformation(const Vec3& P) const
-{
-    return LightInformation{getDirection(P), std::numeric_limits<double>::infinity(), getAttenuation(P)};
-}
 
 PointLight::PointLight(const Scene& scene, const PointLightDescription& description)
     : Light(scene),
@@ -36,26 +39,25 @@ AreaLight::AreaLight(const Scene& scene, const Parallelogram& square, const Radi
 {
 }
 
-Vec3 AreaLight::getDirection(const Vec3& P) const { return getAllLightInformation(P).direction; }
-
-Radiance AreaLight::getAttenuation(const Vec3& P) const { return getAllLightInformation(P).attenuation; }
-
-LightInformation AreaLight::getAllLightInformation(const Vec3& P) const
+Vec3 AreaLight::getDirection(const Vec3& P) const
 {
-    // A uniform point on the square: pdf 1 / area with respect to area.
-    const Vec3 lightPoint = square.pointAt(uniform01(), uniform01());
-    const Vec3 toLight = lightPoint - P;
-    const double distanceSquared = glm::dot(toLight, toLight);
-    LightInformation info;
-    info.distance = std::sqrt(distanceSquared);
-    info.direction = toLight / info.distance;
-    // One-sided: only points in front of the emitting face receive light.
-    const double cosLight = -glm::dot(info.direction, square.normal);
-    if (cosLight <= 0.0 || scene_.occluded(P, lightPoint)) return info;
-    // Converting the area pdf to solid angle at P: pdfSolidAngle = d^2 / (cosLight * area),
-    // so the estimate Le / pdfSolidAngle becomes:
-    info.attenuation = emittedRadiance * (cosLight * square.area() / distanceSquared);
-    return info;
+    // TODO(A1.2): pick a uniform random point of `square` (Parallelogram::pointAt and
+    // uniform01()), keep it for getAttenuation if you take fix (a), and return the unit
+    // direction from P towards it. See handouts/assignment.md §A1.2 Area lights.
+    reportNotImplemented("A1.2", __FILE__, __LINE__);
+    (void)P;  // unused until you write the body
+    return Vec3(0.0);  // "no direction": not a unit vector, so it cannot pass for an answer
+}
+
+Radiance AreaLight::getAttenuation(const Vec3& P) const
+{
+    // TODO(A1.2): what arrives at P from the light point: zero when it is behind the
+    // emitting face or occluded (scene_.occluded), else the one-sample estimate
+    // Le * cos(theta_light) / (distance^2 * pdfArea), with pdfArea = 1 / area for a uniform
+    // point. See handouts/assignment.md §A1.2 Area lights.
+    reportNotImplemented("A1.2", __FILE__, __LINE__);
+    (void)P;  // unused until you write the body
+    return Radiance(0.0);  // no light arrives
 }
 
 }  // namespace caustic

@@ -1,6 +1,21 @@
+// material.cpp: the shading of a surface, tasks A1.3 (direct lighting) and A1.5 (Russian
+// roulette). This file is yours to edit.
+//
+// What you write: Material::directLighting (A1.3), Material::scatter (A1.5), and the end
+// of Material::shade (A1.5), all declared in the framework's material.h, which also
+// explains the coefficients kd, kr, kt, ke and the roulette probabilities. The framework's
+// RayTracer::traceRay calls shade at every hit; shade calls the other two. Photon mapping
+// (A2) reuses scatter to bounce photons. The lines of shade that are already written
+// (emission, direct lighting) are framework behaviour: keep them.
+//
+// How it is checked: the grader's tests whose names start with "A1.3" and "A1.5" (in the
+// course repository: tests/solution/test_analytic_scenes.cpp) render scenes with a known
+// answer: a closed "furnace" box whose walls emit Le and reflect kd, which must look
+// uniformly Le / (1 - kd), with and without a glass and a mirror sphere inside.
 #include "material.h"
 
 #include "lights.h"
+#include "not_implemented.h"
 #include "optics.h"
 #include "random.h"
 #include "ray_tracer.h"
@@ -10,39 +25,27 @@ namespace caustic {
 
 Radiance Material::directLighting(const RayTracer& tracer, const Hit& hit) const
 {
-    const Vec3 normal = hit.facingNormal();
-    Radiance irradianceLike(0.0);
-    for (const auto& light : tracer.scene().lights()) {
-        // One call, one light point: direction and shadow test belong together.
-        const LightInformation info = light->getAllLightInformation(hit.position);
-        const double cosSurface = glm::dot(normal, info.direction);
-        if (cosSurface > 0.0) irradianceLike += info.attenuation * cosSurface;
-    }
-    return kd * kInvPi * irradianceLike;
+    // TODO(A1.3): the light reaching hit.position straight from each of
+    // tracer.scene().lights(), reflected by the Lambertian BRDF kd / pi: the sum over lights
+    // of (kd / pi) * attenuation * cos(angle between hit.facingNormal() and the direction),
+    // for positive cosines. Ask each light for its direction first, then its attenuation
+    // (or use your getAllLightInformation: lights.h). handouts/assignment.md §A1.3 Direct lighting.
+    reportNotImplemented("A1.3", __FILE__, __LINE__);
+    (void)tracer, (void)hit;  // unused until you write the body
+    return Radiance(0.0);  // no direct light
 }
 
-namespace {
-
-// The glass: Schlick's Fresnel chooses between mirror reflection and refraction. Both
-// carry weight 1 (the n^2 radiance factors cancel for a closed object in air).
-Ray scatterDielectric(const Material& material, const Ray& ray, const Hit& hit)
+Scatter Material::scatter(const Ray& ray, const Hit& hit) const
 {
-    const Vec3 normal = hit.facingNormal();
-    const bool entering = hit.frontFace;
-    const double etaRatio = entering ? 1.0 / material.index : material.index;
-    const std::optional<Vec3> refracted = refractDirection(ray.direction, normal, etaRatio);
-    double reflectance = 1.0;  // total internal reflection
-    if (refracted) {
-        // The angle on the air side: of incidence when entering, of refraction when leaving.
-        const double cosAir = entering ? -glm::dot(ray.direction, normal) : -glm::dot(*refracted, normal);
-        reflectance = schlickReflectance(cosAir, material.index);
-    }
-    if (uniform01() < reflectance)
-        return spawnRay(hit.position, hit.normal, reflectDirection(ray.direction, normal));
-    return spawnRay(hit.position, hit.normal, *refracted);
+    // TODO(A1.5): Russian roulette with one uniform01(): reflect with reflectProbability,
+    // transmit (glass: Schlick's reflectance decides between mirror and refraction, A1.4)
+    // with transmitProbability, bounce diffusely (sampleCosineHemisphere, A1.1) with
+    // diffuseProbability, else absorb. Return the kind, the continuing ray (spawnRay) and
+    // the weight coefficient / probability. handouts/assignment.md §A1.5 Russian roulette.
+    reportNotImplemented("A1.5", __FILE__, __LINE__);
+    (void)ray, (void)hit;  // unused until you write the body
+    return Scatter{};  // absorbed: the path ends here
 }
-
-}  // namespace
 
 Radiance Material::shade(const RayTracer& tracer, const Ray& ray, const Hit& hit,
                          const PathState& path) const
@@ -52,25 +55,13 @@ Radiance Material::shade(const RayTracer& tracer, const Ray& ray, const Hit& hit
     if (path.countsEmission && hit.frontFace) radiance += ke;
     if (diffuseProbability > 0.0) radiance += directLighting(tracer, hit);
 
-    // Russian roulette over the coefficients: reflect, transmit, diffuse, or absorb.
-    const double u = uniform01();
-    if (u < reflectProbability) {
-        const Ray reflected =
-            spawnRay(hit.position, hit.normal, reflectDirection(ray.direction, hit.facingNormal()));
-        return radiance + kr / reflectProbability * tracer.traceRay(reflected, path.afterSpecularBounce());
-    }
-    if (u < reflectProbability + transmitProbability) {
-        const Ray scattered = scatterDielectric(*this, ray, hit);
-        return radiance + kt / transmitProbability * tracer.traceRay(scattered, path.afterSpecularBounce());
-    }
-    if (u < reflectProbability + transmitProbability + diffuseProbability) {
-        const Vec3 normal = hit.facingNormal();
-        const double u1 = uniform01(), u2 = uniform01();
-        const Ray bounced = spawnRay(hit.position, hit.normal, sampleCosineHemisphere(normal, u1, u2));
-        // BRDF * cos / pdf = (kd / pi) * cos / (cos / pi) = kd, then / probability.
-        return radiance + kd / diffuseProbability * tracer.traceRay(bounced, path.afterDiffuseBounce());
-    }
-    return radiance;  // absorbed
+    // TODO(A1.5): continue the path: scatter(ray, hit) picks what happens next; unless it
+    // absorbs, add its weight times the radiance tracer.traceRay brings back along its ray.
+    // Pass path.afterSpecularBounce() or path.afterDiffuseBounce() (material.h says why it
+    // matters). See handouts/assignment.md §A1.5 Russian roulette.
+    reportNotImplemented("A1.5", __FILE__, __LINE__);
+    (void)ray;  // unused until you write the rest
+    return radiance;  // the path ends here, as if absorbed
 }
 
 }  // namespace caustic

@@ -14,9 +14,15 @@ namespace caustic::test {
 inline const std::string kHeader = "SBT-raytracer 1.0\n";  // so a scene's first item is on line 2
 inline const std::string kLabel = "test.ray";
 
-inline SceneDescription parse(const std::string& body) { return parseSceneText(kHeader + body, kLabel); }
+inline SceneDescription parse(const std::string& body)
+{
+    return parseSceneText(kHeader + body, kLabel);
+}
 
-inline glm::dvec3 applyToPoint(const glm::dmat4& m, const glm::dvec3& p) { return glm::dvec3(m * glm::dvec4(p, 1.0)); }
+inline glm::dvec3 applyToPoint(const glm::dmat4& m, const glm::dvec3& p)
+{
+    return glm::dvec3(m * glm::dvec4(p, 1.0));
+}
 
 // Normals transform by the inverse transpose; the result is normalised.
 inline glm::dvec3 applyToNormal(const glm::dmat4& m, const glm::dvec3& n)
@@ -24,15 +30,17 @@ inline glm::dvec3 applyToNormal(const glm::dmat4& m, const glm::dvec3& n)
     return glm::normalize(glm::transpose(glm::inverse(glm::dmat3(m))) * n);
 }
 
-inline void checkClose(const glm::dvec3& actual, const glm::dvec3& expected, double tolerance = 1e-12)
+inline void checkClose(const glm::dvec3& actual, const glm::dvec3& expected,
+                       double tolerance = 1e-12)
 {
-    INFO("actual (" << actual.x << ", " << actual.y << ", " << actual.z << "), expected (" << expected.x << ", "
-                    << expected.y << ", " << expected.z << ")");
+    INFO("actual (" << actual.x << ", " << actual.y << ", " << actual.z << "), expected ("
+                    << expected.x << ", " << expected.y << ", " << expected.z << ")");
     CHECK(glm::length(actual - expected) <= tolerance);
 }
 
 // Parses full text (header included) that must fail at line:column with `phrase` in the message.
-inline void requireErrorInText(const std::string& text, int line, int column, const std::string& phrase)
+inline void requireErrorInText(const std::string& text, int line, int column,
+                               const std::string& phrase)
 {
     bool threw = false;
     try {
@@ -44,7 +52,8 @@ inline void requireErrorInText(const std::string& text, int line, int column, co
         CHECK(error.where().file == kLabel);
         CHECK(error.where().line == line);
         CHECK(error.where().column == column);
-        CHECK_THAT(message, Catch::StartsWith(kLabel + ":" + std::to_string(line) + ":" + std::to_string(column) + ": "));
+        CHECK_THAT(message, Catch::StartsWith(kLabel + ":" + std::to_string(line) + ":" +
+                                              std::to_string(column) + ": "));
         CHECK_THAT(message, Catch::Contains(phrase));
     }
     INFO("expected an error containing: " << phrase);

@@ -1,6 +1,7 @@
 // Scenes with a known answer, rendered through the whole path tracer (A1.1 - A1.5).
 // Each statistical check is a t-test at family-wise false-failure rate 1% per test case
 // (Sidak over channels and points); exact checks have no randomness to hide behind.
+#include "../support/analytic.h"
 #include "../support/scene_fixture.h"
 #include "../support/statistics.h"
 #include "lights.h"
@@ -66,24 +67,6 @@ void checkUniformRadiance(const Film& film, double expected)
     }
 }
 
-// Irradiance at the origin (normal +y) from a Lambertian emitter of radiance 1 covering
-// [0, a] x [0, b] in the plane y = h: pi times the form factor, corner on the axis.
-double cornerIrradiance(double a, double b, double h)
-{
-    const double x = a / h, y = b / h;
-    const double sx = std::sqrt(1 + x * x), sy = std::sqrt(1 + y * y);
-    return 0.5 * (x / sx * std::atan(y / sx) + y / sy * std::atan(x / sy));
-}
-
-// ... and from [x0, x1] x [z0, z1], by inclusion-exclusion of corner rectangles.
-double rectangleIrradiance(double x0, double x1, double z0, double z1, double h)
-{
-    auto signedCorner = [&](double x, double z) {
-        return (x < 0 ? -1.0 : 1.0) * (z < 0 ? -1.0 : 1.0) * cornerIrradiance(std::abs(x), std::abs(z), h);
-    };
-    return signedCorner(x1, z1) - signedCorner(x0, z1) - signedCorner(x1, z0) + signedCorner(x0, z0);
-}
-
 }  // namespace
 
 TEST_CASE("A1.5 furnace: emitting diffuse walls give radiance Le / (1 - kd) everywhere", "[statistical][A1.5]")
@@ -126,7 +109,7 @@ translate(0, 1, 0, rotate(1, 0, 0, 1.5707963267948966, scale(0.5,
     const double level = testing::sidakLevel(0.01, int(points.size()));
     for (const Vec3& P : points) {
         const double h = 1.0 - P.y;
-        const double expected = 3.0 * rectangleIrradiance(-0.25 - P.x, 0.25 - P.x, -0.25 - P.z, 0.25 - P.z, h);
+        const double expected = 3.0 * testing::rectangleIrradiance(-0.25 - P.x, 0.25 - P.x, -0.25 - P.z, 0.25 - P.z, h);
         testing::RunningStatistics irradiance;
         testing::forEachSample(testing::testSeed(), 20000, [&](long long) {
             const LightInformation info = light.getAllLightInformation(P);

@@ -96,8 +96,9 @@ def compare(a, b, block, alpha, labels=("caustic", "mitsuba"), report=None, out=
         sd = np.sqrt(vx + vy)
         with np.errstate(divide="ignore", invalid="ignore"):
             z = (x - y) / sd
-        # Zero variance on both sides: equal values agree, anything else is a failure.
-        return np.where(sd > 0, z, np.where(x == y, 0.0, np.inf))
+        # Zero variance on both sides (e.g. pixels that see only the light): values
+        # equal up to float rounding agree, anything else is a failure.
+        return np.where(sd > 0, z, np.where(np.isclose(x, y, rtol=1e-5, atol=0.0), 0.0, np.inf))
 
     zb = zscore(bma, bmb, bva, bvb)            # (blocks_y, blocks_x, 3)
     zg = zscore(ga, gb, gva, gvb)              # (3,)

@@ -1,0 +1,64 @@
+#include "not_implemented.h"
+
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+#include <set>
+#include <unistd.h>
+
+namespace caustic {
+
+namespace {
+
+std::mutex reportedMutex;
+std::set<std::string>& reportedTasks()
+{
+    static std::set<std::string> tasks;  // function-local: safe to use from static initialisers
+    return tasks;
+}
+
+// Stubs are reached once per camera sample, from every render thread. Each thread
+// remembers the tasks it has already passed on, so the shared mutex is taken at most once
+// per task and thread instead of millions of times.
+bool seenByThisThread(const char* taskId)
+{
+    thread_local std::vector<const char*> seen;
+    for (const char* id : seen)
+        if (id == taskId || std::strcmp(id, taskId) == 0) return true;
+    seen.push_back(taskId);
+    return false;
+}
+
+}  // namespace
+
+void reportNotImplemented(const char* taskId, const char* file, int line)
+{
+    if (seenByThisThread(taskId)) return;
+    std::lock_guard lock(reportedMutex);
+    if (!reportedTasks().insert(taskId).second) return;
+    // One fputs of a finished line, so messages from different threads never interleave.
+    // On a terminal, the line first clears the progress bar, which redraws itself below.
+    char message[1024];
+    std::snprintf(message, sizeof message,
+                  "%scaustic: TODO(%s) is not implemented yet (%s:%d); the render goes on with a "
+                  "neutral value (black) there. See handouts/assignment.md, section %s.\n",
+                  isatty(fileno(stderr)) ? "\r\033[K" : "", taskId, file, line, taskId);
+    std::fputs(message, stderr);
+}
+
+std::vector<std::string> notImplementedTasks()
+{
+    std::lock_guard lock(reportedMutex);
+    return {reportedTasks().begin(), reportedTasks().end()};
+}
+
+std::string notImplementedSummary()
+{
+    const std::vector<std::string> tasks = notImplementedTasks();
+    if (tasks.empty()) return {};
+    std::string summary = "not implemented:";
+    for (const std::string& task : tasks) summary += " " + task;
+    return summary + " (see handouts/assignment.md)";
+}
+
+}  // namespace caustic

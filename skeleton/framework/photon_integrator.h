@@ -1,0 +1,46 @@
+// --method photon: traces fresh photon maps before every pass, then renders the pass with
+// the student's photonMappedRadiance.
+#pragma once
+
+#include "integrator.h"
+#include "photon_tasks.h"
+#include "scene.h"
+
+namespace caustic {
+
+struct PhotonSettings {
+    long long globalPhotons = 100000;   // emitted per pass for the global map
+    long long causticPhotons = 100000;  // emitted per pass for the caustic map
+    PhotonLookup lookup;
+    int gatherRays = 16;
+    int precomputeStride = 4;  // precompute the global radiance at every 4th photon
+    std::uint64_t seed = 1;
+};
+
+class PhotonIntegrator final : public Integrator {
+public:
+    // Throws std::runtime_error when the scene has a light photon mapping cannot emit from.
+    PhotonIntegrator(const Scene& scene, const PhotonSettings& settings);
+
+    void beginPass(int pass, int threads) override;
+    Radiance cameraRadiance(const Ray& cameraRay) const override;
+    std::map<std::string, double> parameters() const override;
+
+    const PhotonMap& globalMap() const { return globalMap_; }
+    const PhotonMap& causticMap() const { return causticMap_; }
+
+private:
+    const Scene& scene_;
+    PhotonSettings settings_;
+    RayTracer tracer_;
+    PhotonMap globalMap_, causticMap_;
+    PrecomputedRadiance globalRadiance_;
+    double photonSeconds_ = 0.0;  // photon tracing and map building, all passes
+};
+
+// Traces `count` photons (streams keyed by seed, stream, photon index), in parallel and
+// deterministically: the photons come out in emission order whatever the thread count.
+std::vector<Photon> tracePhotons(const Scene& scene, long long count, bool causticMap, std::uint64_t seed,
+                                 std::uint64_t stream, int threads);
+
+}  // namespace caustic

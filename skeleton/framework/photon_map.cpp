@@ -1,0 +1,162 @@
+#include "photon_map.h"
+
+#include <nanoflann.hpp>
+
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+namespace caustic {
+
+namespace {
+
+// nanoflann's dataset interface. The positions are copied out of the photons into one
+// compact array: the tree walk then touches 24 bytes per point instead of a whole photon.
+struct PhotonCloud {
+    std::vector<Vec3> positions;
+
+    explicit PhotonCloud(const std::vector<Photon>& photons)
+    {
+        positions.reserve(photons.size());
+        for (const Photon& photon : photons) positions.push_back(photon.position);
+    }
+    std::size_t kdtree_get_point_count() const { return positions.size(); }
+    double kdtree_get_pt(std::size_t i, std::size_t dimension) const { return positions[i][int(dimension)]; }
+    template <class Box>
+    bool kdtree_get_bbox(Box&) const { return false; }
+};
+
+// nanoflann's KNNResultSet, but with the search ball starting at maxRadius, so that the
+// tree walk prunes everything farther away from the start (cheap in empty regions).
+class NearestWithinRadius {
+public:
+    NearestWithinRadius(std::size_t capacity, double maxDistanceSquared, std::uint32_t* indices, double* distances)
+        : capacity_(capacity), indices_(indices), distances_(distances), worst_(maxDistanceSquared)
+    {
+    }
+    std::size_t size() const { return count_; }
+    bool full() const { return count_ == capacity_; }
+    double worstDist() const { return worst_; }
+    bool addPoint(double distance, std::uint32_t index)
+    {
+        if (distance > worst_ || (distance == worst_ && (!full() || index > indices_[capacity_ - 1]))) return true;
+        // Insertion into the sorted list; equal distances keep the lower index first, so
+        // the answer does not depend on the order the tree visits points.
+        std::size_t i = count_ < capacity_ ? count_++ : capacity_ - 1;
+        while (i > 0 && (distances_[i - 1] > distance || (distances_[i - 1] == distance && indices_[i - 1] > index))) {
+            distances_[i] = distances_[i - 1];
+            indices_[i] = indices_[i - 1];
+            --i;
+        }
+        distances_[i] = distance;
+        indices_[i] = index;
+        if (full()) worst_ = distances_[capacity_ - 1];
+        return true;
+    }
+
+private:
+    std::size_t capacity_, count_ = 0;
+    std::uint32_t* indices_;
+    double* distances_;
+    double worst_;
+};
+
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PhotonCloud>, PhotonCloud, 3,
+                                                   std::uint32_t>;
+
+}  // namespace
+
+struct PhotonMap::Tree {
+    PhotonCloud cloud;
+    KdTree index;
+    explicit Tree(const std::vector<Photon>& photons)
+        : cloud(photons), index(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10))
+    {
+        index.buildIndex();
+    }
+};
+
+PhotonMap::PhotonMap() = default;
+PhotonMap::~PhotonMap() = default;
+PhotonMap::PhotonMap(PhotonMap&&) noexcept = default;
+PhotonMap& PhotonMap::operator=(PhotonMap&&) noexcept = default;
+
+void PhotonMap::build(std::vector<Photon> photons)
+{
+    tree_.reset();
+    photons_ = std::move(photons);
+    if (!photons_.empty()) tree_ = std::make_unique<Tree>(photons_);
+}
+
+NearbyPhotons PhotonMap::nearest(const Vec3& point, int k, double maxRadius) const
+{
+    NearbyPhotons result;
+    result.radiusSquared = maxRadius * maxRadius;
+    if (!tree_ || k <= 0) return result;
+    const std::size_t wanted = std::min<std::size_t>(std::size_t(k), photons_.size());
+    std::vector<std::uint32_t> indices(wanted);
+    std::vector<double> distancesSquared(wanted);
+    const double query[3] = {point.x, point.y, point.z};
+    NearestWithinRadius found(wanted, std::nextafter(result.radiusSquared, 2.0 * result.radiusSquared + 1.0),
+                              indices.data(), distancesSquared.data());
+    tree_->index.findNeighbors(found, query, nanoflann::SearchParams());
+    result.photons.reserve(found.size());
+    result.distancesSquared.assign(distancesSquared.begin(), distancesSquared.begin() + long(found.size()));
+    for (std::size_t i = 0; i < found.size(); ++i) result.photons.push_back(&photons_[indices[i]]);
+    if (found.size() == std::size_t(k)) result.radiusSquared = result.distancesSquared.back();
+    return result;
+}
+
+struct PrecomputedRadiance::Tree {
+    PhotonCloud cloud;
+    KdTree index;
+    explicit Tree(const std::vector<Photon>& points)
+        : cloud(points), index(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10))
+    {
+        index.buildIndex();
+    }
+};
+
+PrecomputedRadiance::PrecomputedRadiance() = default;
+PrecomputedRadiance::~PrecomputedRadiance() = default;
+PrecomputedRadiance::PrecomputedRadiance(PrecomputedRadiance&&) noexcept = default;
+PrecomputedRadiance& PrecomputedRadiance::operator=(PrecomputedRadiance&&) noexcept = default;
+
+void PrecomputedRadiance::buildTree()
+{
+    tree_.reset();
+    if (!points_.empty()) tree_ = std::make_unique<Tree>(points_);
+}
+
+Radiance PrecomputedRadiance::at(const Vec3& position, const Vec3& normal, double maxRadius) const
+{
+    if (!tree_) return Radiance(0.0);
+    // A few candidates, so that a point on the other side of a wall or on the neighbouring
+    // wall of a corner can be passed over for the nearest one on this surface.
+    constexpr std::size_t kCandidates = 4;
+    std::uint32_t indices[kCandidates];
+    double distances[kCandidates];
+    NearestWithinRadius found(kCandidates, maxRadius * maxRadius, indices, distances);
+    const double query[3] = {position.x, position.y, position.z};
+    tree_->index.findNeighbors(found, query, nanoflann::SearchParams());
+    for (std::size_t i = 0; i < found.size(); ++i) {
+        const Photon& point = points_[indices[i]];
+        if (glm::dot(point.normal, normal) > 0.9) return point.flux;
+    }
+    return Radiance(0.0);
+}
+
+void parallelFor(long long count, int threads, const std::function<void(long long)>& f)
+{
+    constexpr long long kChunk = 256;
+    std::atomic<long long> next{0};
+    auto worker = [&]() {
+        for (long long start = next.fetch_add(kChunk); start < count; start = next.fetch_add(kChunk))
+            for (long long i = start; i < std::min(count, start + kChunk); ++i) f(i);
+    };
+    std::vector<std::jthread> workers;
+    for (int t = 1; t < std::max(1, threads); ++t) workers.emplace_back(worker);
+    worker();
+}
+
+}  // namespace caustic
