@@ -10,5 +10,7 @@ find_package(Threads REQUIRED)
 if(NOT TARGET caustic_warnings)
   add_library(caustic_warnings INTERFACE)
   target_compile_options(caustic_warnings INTERFACE -Wall -Wextra -Wpedantic)
+  # sqrt and friends without errno bookkeeping: the same results, fewer branches.
+  target_compile_options(caustic_warnings INTERFACE -fno-math-errno)
   target_compile_features(caustic_warnings INTERFACE cxx_std_20)
 endif()

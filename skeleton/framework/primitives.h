@@ -55,9 +55,14 @@ struct Parallelogram {
     Parallelogram(const Vec3& cornerPoint, const Vec3& u, const Vec3& v, const Vec3& n)
         : corner(cornerPoint), edgeU(u), edgeV(v), normal(n)
     {
-        const Vec3 crossUV = glm::cross(edgeU, edgeV);
-        area_ = glm::length(crossUV);
-        barycentricAxis_ = crossUV / glm::dot(crossUV, crossUV);
+        area_ = glm::length(glm::cross(edgeU, edgeV));
+        // Dual axes: for a point p in the plane, u = dot(p - corner, axisU_) and
+        // v = dot(p - corner, axisV_), exactly, for any parallelogram (two dot products
+        // per test instead of two cross products).
+        const Vec3 perpendicularToV = glm::cross(edgeV, normal);
+        const Vec3 perpendicularToU = glm::cross(normal, edgeU);
+        axisU_ = perpendicularToV / glm::dot(edgeU, perpendicularToV);
+        axisV_ = perpendicularToU / glm::dot(edgeV, perpendicularToU);
         planeOffset_ = glm::dot(normal, corner);
     }
 
@@ -71,15 +76,16 @@ struct Parallelogram {
         const double t = (planeOffset_ - glm::dot(normal, ray.origin)) / denominator;
         if (!(t > tMin && t < tMax)) return Sphere::kNoHit;
         const Vec3 local = ray.at(t) - corner;
-        const double u = glm::dot(barycentricAxis_, glm::cross(local, edgeV));
-        const double v = glm::dot(barycentricAxis_, glm::cross(edgeU, local));
+        const double u = glm::dot(local, axisU_);
+        const double v = glm::dot(local, axisV_);
         if (u < 0.0 || u > 1.0 || v < 0.0 || v > 1.0) return Sphere::kNoHit;
         return t;
     }
 
 private:
     double area_ = 1.0;
-    Vec3 barycentricAxis_{0.0, 0.0, 1.0};  // cross(u, v) / |cross(u, v)|^2
+    Vec3 axisU_{1.0, 0.0, 0.0};
+    Vec3 axisV_{0.0, 1.0, 0.0};
     double planeOffset_ = 0.0;
 };
 

@@ -30,13 +30,9 @@ public:
         return (xorShifted >> rotation) | (xorShifted << ((32u - rotation) & 31u));
     }
 
-    // Uniform in [0, 1): 53 random bits, so it never returns exactly 1.
-    double nextDouble()
-    {
-        const std::uint64_t high = nextUint32() >> 5;  // 27 bits
-        const std::uint64_t low = nextUint32() >> 6;   // 26 bits
-        return static_cast<double>((high << 26) | low) * (1.0 / 9007199254740992.0);
-    }
+    // Uniform in [0, 1) on a grid of 2^-32: never exactly 1, and one PCG step per number
+    // (finer than any pixel, light or direction a renderer resolves).
+    double nextDouble() { return static_cast<double>(nextUint32()) * (1.0 / 4294967296.0); }
 
 private:
     std::uint64_t state_ = 0x853c49e6748fea9bULL;
