@@ -83,7 +83,8 @@ Radiance AreaLight::getAttenuation(const Vec3& P) const
 LightInformation AreaLight::getAllLightInformation(const Vec3& P) const
 {
     // A uniform point on the square: pdf 1 / area with respect to area.
-    const Vec3 lightPoint = square.pointAt(uniform01(), uniform01());
+    const double u = uniform01(), v = uniform01();  // named: argument order is unspecified
+    const Vec3 lightPoint = square.pointAt(u, v);
     const Vec3 toLight = lightPoint - P;
     const double distanceSquared = glm::dot(toLight, toLight);
     LightInformation info;

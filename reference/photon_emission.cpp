@@ -23,7 +23,8 @@ EmittedPhoton emitPhoton(const AreaLight& light)
     // <<< solution A2.1
     // A Lambertian emitter of radiance Le and area A sends out power pi * Le * A, with
     // positions uniform over the square and directions cosine-distributed about its normal.
-    const Vec3 origin = light.square.pointAt(uniform01(), uniform01());
+    const double u = uniform01(), v = uniform01();  // named: argument order is unspecified
+    const Vec3 origin = light.square.pointAt(u, v);
     const double u1 = uniform01(), u2 = uniform01();
     const Vec3 direction = sampleCosineHemisphere(light.square.normal, u1, u2);
     return EmittedPhoton{spawnRay(origin, light.square.normal, direction),

@@ -41,7 +41,8 @@ caustic_add_test_program(reference-unit SOLUTION reference LABELS unit SOURCES
 caustic_add_test_program(reference-statistical SOLUTION reference LABELS statistical SOURCES
   solution/test_sampling.cpp
   solution/test_analytic_scenes.cpp
-  solution/test_photon_mapping.cpp)
+  solution/test_photon_mapping.cpp
+  solution/test_photon_consistency.cpp)
 caustic_add_test_program(reference-determinism SOLUTION reference LABELS determinism SOURCES
   solution/test_determinism.cpp)
 
@@ -52,3 +53,54 @@ set_target_properties(image-error PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_B
 
 # The skeleton students receive: drift from the reference, untouched runs, bit-identity.
 add_subdirectory(skeleton)
+
+# ---- Opt-in: validation against Mitsuba 3 (tests/validation/README.md) -------------------
+# cmake --preset default -DCAUSTIC_VALIDATION=ON && ctest --preset default -L validation
+# Needs Debian's libllvm19 and PyPI (a venv in the build tree); about 10 minutes.
+option(CAUSTIC_VALIDATION "Register the Mitsuba 3 validation tests (opt-in, slow, needs PyPI)" OFF)
+if(CAUSTIC_VALIDATION)
+  add_test(NAME "validation: converged cornell-spheres matches Mitsuba 3 block by block"
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/validation/run_validation.sh"
+            "${CMAKE_BINARY_DIR}/validation-venv" "${CMAKE_BINARY_DIR}/validation"
+            "${CMAKE_BINARY_DIR}/validation/caustic.exr"
+            -- $<TARGET_FILE:trace-reference>
+               "${PROJECT_SOURCE_DIR}/assignments/monte-carlo/scenes/cornell-spheres.ray"
+               -o "${CMAKE_BINARY_DIR}/validation/caustic.exr" --spp 4096 --seed 1 -q)
+  add_test(NAME "validation: the block comparison fails a 2% brighter image and passes a second render"
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/validation/run_validation.sh" --self-test
+            "${CMAKE_BINARY_DIR}/validation-venv" "${CMAKE_BINARY_DIR}/validation")
+  set_tests_properties("validation: converged cornell-spheres matches Mitsuba 3 block by block"
+                       "validation: the block comparison fails a 2% brighter image and passes a second render"
+                       PROPERTIES LABELS validation TIMEOUT 1800)
+endif()
+
+# ---- Opt-in: benchmarks (tests/benchmark/README.md) --------------------------------------
+# cmake --build --preset default --target benchmark-path   (or benchmark-photon)
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_custom_target(benchmark-path
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/benchmark/path_benchmark.py"
+            --bin "${CMAKE_BINARY_DIR}/bin" --source "${PROJECT_SOURCE_DIR}"
+            --reference "${PROJECT_SOURCE_DIR}/assignments/monte-carlo/references/cornell-spheres.path.exr"
+    DEPENDS trace-reference image-error USES_TERMINAL
+    COMMENT "Path-tracing speed and error on cornell-spheres")
+  add_custom_target(benchmark-photon
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/benchmark/photon_benchmark.py"
+            --bin "${CMAKE_BINARY_DIR}/bin" --source "${PROJECT_SOURCE_DIR}"
+            --reference "${PROJECT_SOURCE_DIR}/assignments/monte-carlo/references/cornell-spheres.path.exr"
+    DEPENDS trace-reference image-error photon-map-benchmark USES_TERMINAL
+    COMMENT "Photon-mapping speed and error on cornell-spheres, against path tracing at equal time")
+endif()
+
+# ---- Instructors: regenerate the converged reference images (about 5 minutes) ------------
+add_custom_target(reference-images
+  COMMAND $<TARGET_FILE:trace-reference> "${PROJECT_SOURCE_DIR}/assignments/monte-carlo/scenes/cornell-spheres.ray"
+          -o "${PROJECT_SOURCE_DIR}/assignments/monte-carlo/references/cornell-spheres.path.exr"
+          --spp 16384 --seed 777001
+  DEPENDS trace-reference USES_TERMINAL
+  COMMENT "Rendering the converged path-traced reference of cornell-spheres")
+
+add_executable(photon-map-benchmark benchmark/photon_map_benchmark.cpp)
+target_link_libraries(photon-map-benchmark PRIVATE reference-objects Boost::headers)
+target_compile_definitions(photon-map-benchmark PRIVATE CAUSTIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(photon-map-benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

@@ -12,13 +12,13 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const argv[], 
                                             int& exitCode)
 {
     CommandLine line;
-    int width = 0, height = 0, passes = 0;
+    int width = 0, height = 0, passes = 0, spp = 0;
     po::options_description visible("Options");
     visible.add_options()
         ("help,h", "show this help")
         ("output,o", po::value(&line.outputPath)->required(), "output OpenEXR file (a PNG preview is written beside it)")
         ("method,m", po::value(&line.method)->default_value(line.method), "light transport: path | photon")
-        ("spp,s", po::value(&line.spp)->default_value(line.spp), "camera samples per pixel (per pass with --passes)")
+        ("spp,s", po::value(&spp), "camera samples per pixel, per pass (default: path 64, photon 4)")
         ("passes,p", po::value(&passes), "independent passes (photon: default 8; path: default 1)")
         ("seed", po::value(&line.seed)->default_value(line.seed), "random seed; the same seed gives the same image")
         ("threads,t", po::value(&line.threads)->default_value(0), "worker threads (0: all cores)")
@@ -52,10 +52,11 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const argv[], 
         if (values.count("width")) line.width = width;
         if (values.count("height")) line.height = height;
         if (values.count("passes")) line.passes = passes;
+        if (values.count("spp")) line.spp = spp;
         auto requirePositive = [](const char* name, long long value) {
             if (value <= 0) throw po::error(std::string("--") + name + " must be positive");
         };
-        requirePositive("spp", line.spp);
+        if (line.spp) requirePositive("spp", *line.spp);
         if (line.passes) requirePositive("passes", *line.passes);
         if (line.width) requirePositive("width", *line.width);
         if (line.height) requirePositive("height", *line.height);

@@ -11,7 +11,7 @@ struct CommandLine {
     std::string scenePath;
     std::string outputPath;  // .exr; the PNG preview goes beside it
     std::string method = "path";
-    int spp = 64;            // camera samples per pixel (path: each one an independent estimate)
+    std::optional<int> spp;  // camera samples per pixel, per pass (default: path 64, photon 4)
     std::optional<int> passes;  // independent passes (photon mapping's unit of independence)
     std::uint64_t seed = 1;
     int threads = 0;         // 0: all cores
@@ -19,11 +19,12 @@ struct CommandLine {
     bool quiet = false;
 
     // Photon mapping (used by --method photon).
-    long long globalPhotons = 100000;
-    long long causticPhotons = 100000;
-    int nearestPhotons = 100;        // k of the k-nearest-neighbour density estimate
+    // Defaults chosen on cornell-spheres for the least time to relMSE 0.01 (handouts/performance.md).
+    long long globalPhotons = 25000;
+    long long causticPhotons = 200000;
+    int nearestPhotons = 50;         // k of the k-nearest-neighbour density estimate
     double maxRadius = 0.1;          // metres: the search never looks further
-    int gatherRays = 16;             // final-gathering rays per first diffuse hit
+    int gatherRays = 4;              // final-gathering rays per first diffuse hit
 };
 
 // Parses argv. Returns nothing and sets exitCode when the program should stop (after

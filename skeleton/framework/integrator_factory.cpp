@@ -12,12 +12,12 @@ MethodPlan planMethod(const CommandLine& line)
     MethodPlan plan;
     if (line.method == "photon") {
         plan.passes = line.passes.value_or(8);
-        plan.samplesPerEstimate = line.spp;
+        plan.samplesPerEstimate = line.spp.value_or(4);
     } else if (line.passes) {
         plan.passes = *line.passes;
-        plan.samplesPerEstimate = line.spp;
+        plan.samplesPerEstimate = line.spp.value_or(64);
     } else {
-        plan.estimatesPerPass = line.spp;
+        plan.estimatesPerPass = line.spp.value_or(64);
     }
     return plan;
 }

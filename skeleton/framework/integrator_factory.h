@@ -18,7 +18,7 @@ struct MethodPlan {
 
 // path: one pass, every camera sample an independent estimate (or, with --passes K, K
 // passes of spp samples each). photon: K passes (default 8), each pass's pixel mean over
-// its spp samples one estimate, since samples within a pass share the photon maps.
+// its spp samples (default 4) one estimate, since samples within a pass share the photon maps.
 MethodPlan planMethod(const CommandLine& line);
 
 std::unique_ptr<Integrator> makeIntegrator(const CommandLine& line, const Scene& scene);

@@ -9,10 +9,10 @@
 namespace caustic {
 
 struct PhotonSettings {
-    long long globalPhotons = 100000;   // emitted per pass for the global map
-    long long causticPhotons = 100000;  // emitted per pass for the caustic map
-    PhotonLookup lookup;
-    int gatherRays = 16;
+    long long globalPhotons = 25000;   // emitted per pass for the global map
+    long long causticPhotons = 200000;  // emitted per pass for the caustic map
+    PhotonLookup lookup{50, 0.1};
+    int gatherRays = 4;
     int precomputeStride = 4;  // precompute the global radiance at every 4th photon
     std::uint64_t seed = 1;
 };

@@ -32,7 +32,7 @@ struct EmittedPhoton {
 
 // Settings of the density estimate and of final gathering (from the command line).
 struct PhotonLookup {
-    int nearestPhotons = 100;  // k
+    int nearestPhotons = 50;   // k
     double maxRadius = 0.1;    // metres
 };
 
@@ -45,7 +45,7 @@ struct PhotonContext {
     // a subset of the global photons: what a final-gathering ray reads where it ends.
     const PrecomputedRadiance& globalRadiance;
     PhotonLookup lookup;
-    int gatherRays = 16;
+    int gatherRays = 4;
 
     // The radiance the global map says the diffuse surface at `hit` reflects.
     Radiance globalRadianceAt(const Hit& hit) const

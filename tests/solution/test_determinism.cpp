@@ -1,6 +1,7 @@
 // Renders are bit-identical for a seed, whatever the thread count; other seeds differ.
 #include "../support/scene_fixture.h"
 #include "path_integrator.h"
+#include "photon_integrator.h"
 #include "render_loop.h"
 
 #include <catch2/catch.hpp>
@@ -61,4 +62,26 @@ TEST_CASE("determinism: 1 / 2 and 5 threads give bit-identical films", "[determi
 TEST_CASE("determinism: another seed gives another image", "[determinism]")
 {
     CHECK_FALSE(identical(renderCornell(42, 2), renderCornell(43, 2)));
+}
+
+TEST_CASE("determinism: photon mapping gives bit-identical films for 1 and 3 threads", "[determinism]")
+{
+    const auto scene = testing::sceneFromText(canonicalSceneText());
+    auto renderPhoton = [&](int threads) {
+        PhotonSettings photonSettings;
+        photonSettings.globalPhotons = 3000;
+        photonSettings.causticPhotons = 6000;
+        photonSettings.seed = 5;
+        PhotonIntegrator integrator(*scene, photonSettings);
+        const Camera camera(scene->cameraDescription(), 24, 24);
+        RenderSettings settings;
+        settings.seed = 5;
+        settings.threads = threads;
+        settings.passes = 2;
+        settings.samplesPerEstimate = 2;
+        Film film(24, 24);
+        render(camera, integrator, settings, film);
+        return film;
+    };
+    CHECK(identical(renderPhoton(1), renderPhoton(3)));
 }

@@ -1,0 +1,134 @@
+// A2 as a whole: photon mapping is consistent. Against a converged path-traced image of the
+// same scene, its error beyond noise (the squared bias of the density estimates) falls as
+// the photon counts grow x4, on the diffuse-only box and on cornell-spheres; and at the
+// highest count it agrees with the path tracer block by block within the measured bound.
+#include "../support/scene_fixture.h"
+#include "../support/statistics.h"
+#include "path_integrator.h"
+#include "photon_integrator.h"
+#include "render_loop.h"
+
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <sstream>
+
+using namespace caustic;
+
+namespace {
+
+constexpr int kSize = 32;
+
+std::unique_ptr<Scene> assignmentScene(const std::string& name)
+{
+    std::ifstream file(std::string(CAUSTIC_SOURCE_DIR) + "/assignments/monte-carlo/scenes/" + name);
+    std::stringstream text;
+    text << file.rdbuf();
+    return testing::sceneFromText(text.str());
+}
+
+Film renderWith(const Scene& scene, Integrator& integrator, int passes, int estimatesPerPass, int samplesPerEstimate,
+                std::uint64_t seed)
+{
+    const Camera camera(scene.cameraDescription(), kSize, kSize);
+    RenderSettings settings;
+    settings.passes = passes;
+    settings.estimatesPerPass = estimatesPerPass;
+    settings.samplesPerEstimate = samplesPerEstimate;
+    settings.seed = seed;
+    Film film(kSize, kSize);
+    render(camera, integrator, settings, film);
+    return film;
+}
+
+Film photonFilm(const Scene& scene, long long photons, std::uint64_t seed)
+{
+    PhotonSettings settings;
+    settings.globalPhotons = photons;
+    settings.causticPhotons = 4 * photons;
+    settings.lookup = PhotonLookup{100, 2.0};
+    settings.gatherRays = 8;
+    settings.seed = seed;
+    PhotonIntegrator integrator(scene, settings);
+    return renderWith(scene, integrator, 8, 1, 4, seed);  // 8 passes: the independent estimates
+}
+
+// Mean over pixels and channels of ((x - r)^2 - var x - var r) / (r^2 + 0.01): the relative
+// squared error beyond what the two images' noise explains, an unbiased estimate of the
+// relative squared bias.
+double excessError(const Film& test, const Film& reference)
+{
+    double sum = 0.0;
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) {
+            const PixelStatistics &t = test.pixel(x, y), &r = reference.pixel(x, y);
+            const Radiance d = t.mean() - r.mean(), noise = t.varianceOfMean() + r.varianceOfMean();
+            for (int c = 0; c < 3; ++c) sum += (d[c] * d[c] - noise[c]) / (r.mean()[c] * r.mean()[c] + 0.01);
+        }
+    return sum / (3.0 * kSize * kSize);
+}
+
+// Renders with photon counts n, 4n, 16n and checks that every x4 step lowers the excess
+// error, and the first step by at least half (bias^2 ~ (k / n)^2 in theory: 1/16 per step).
+void checkBiasShrinks(const std::string& sceneName, long long photons)
+{
+    const auto scene = assignmentScene(sceneName);
+    PathIntegrator path(*scene);
+    const std::uint64_t seed = testing::testSeed();
+    const Film reference = renderWith(*scene, path, 1, 4096, 1, seed + 1000);
+    std::vector<double> errors;
+    for (int step = 0; step < 3; ++step, photons *= 4) {
+        errors.push_back(excessError(photonFilm(*scene, photons, seed), reference));
+        UNSCOPED_INFO(sceneName << ": " << photons << " photons: excess relative squared error " << errors.back());
+    }
+    CHECK(errors[1] < 0.5 * errors[0]);
+    CHECK(errors[2] < errors[1]);
+}
+
+}  // namespace
+
+TEST_CASE("A2 consistency: the diffuse box's photon-mapping bias shrinks as photons grow x4", "[statistical][A2]")
+{
+    checkBiasShrinks("cornell-box.ray", 500);
+}
+
+TEST_CASE("A2 consistency: cornell-spheres' photon-mapping bias shrinks as photons grow x4", "[statistical][A2]")
+{
+    checkBiasShrinks("cornell-spheres.ray", 2000);
+}
+
+TEST_CASE("A2 agreement: with no caustic paths the photon-mapped box matches the path tracer within bias + noise",
+          "[statistical][A2]")
+{
+    // The diffuse box has no caustic paths at all. Blocks of 8 x 8 pixels: the difference of
+    // block means must lie within 4 standard deviations of the two images' noise plus the
+    // density estimate's bias, bounded by 3% of the radiance: the largest relative block
+    // bias measured at 32000 photons over 20 seeds was 1.1% (tests/solution/README.md).
+    const auto scene = assignmentScene("cornell-box.ray");
+    PathIntegrator path(*scene);
+    const std::uint64_t seed = testing::testSeed();
+    const Film reference = renderWith(*scene, path, 1, 4096, 1, seed + 1000);
+    const Film photon = photonFilm(*scene, 32000, seed);
+    constexpr int kBlock = 8;
+    double worstRelative = 0.0;
+    for (int by = 0; by < kSize / kBlock; ++by)
+        for (int bx = 0; bx < kSize / kBlock; ++bx) {
+            Radiance photonMean(0.0), pathMean(0.0), variance(0.0);
+            for (int y = by * kBlock; y < (by + 1) * kBlock; ++y)
+                for (int x = bx * kBlock; x < (bx + 1) * kBlock; ++x) {
+                    photonMean += photon.pixel(x, y).mean();
+                    pathMean += reference.pixel(x, y).mean();
+                    variance += photon.pixel(x, y).varianceOfMean() + reference.pixel(x, y).varianceOfMean();
+                }
+            const double n = kBlock * kBlock;
+            for (int c = 0; c < 3; ++c) {
+                const double difference = (photonMean[c] - pathMean[c]) / n, sigma = std::sqrt(variance[c]) / n;
+                const double reference = pathMean[c] / n;
+                worstRelative = std::max(worstRelative, (std::abs(difference) - 2.0 * sigma) / reference);
+                INFO("block (" << bx << ", " << by << ") channel " << c << ": photon - path = " << difference
+                               << ", noise sigma " << sigma << ", path " << reference);
+                CHECK(std::abs(difference) <= 4.0 * sigma + 0.03 * reference);
+            }
+        }
+    WARN("largest relative block difference beyond 2 sigma: " << worstRelative);
+}
