@@ -6,6 +6,7 @@
 #include "../support/statistics.h"
 #include "lights.h"
 #include "path_integrator.h"
+#include "ray_tracer.h"
 #include "render_loop.h"
 
 #include <catch2/catch.hpp>
@@ -39,7 +40,7 @@ std::string furnaceScene(double emitted, double albedo, const std::string& insid
 const std::string kGlassSphere =
     "translate(0.1, -0.2, -0.3, scale(0.45, sphere { material = { transmissive = (1, 1, 1); index = 1.5; }; })) \n";
 const std::string kMirrorSphere =
-    "translate(-0.4, 0.3, -0.5, scale(0.3, sphere { material = { reflective = (1, 1, 1); }; })) \n";
+    "translate(-0.5, 0.4, 0.3, scale(0.3, sphere { material = { reflective = (1, 1, 1); }; })) \n";  // apart from the glass
 
 Film renderScene(const Scene& scene, int size, int spp)
 {
@@ -54,7 +55,7 @@ Film renderScene(const Scene& scene, int size, int spp)
 }
 
 // Each pixel's mean is an independent, identically distributed estimate of the radiance.
-void checkUniformRadiance(const Film& film, double expected)
+void checkUniformRadiance(const Film& film, const Vec3& expected)
 {
     const double level = testing::sidakLevel(0.01, 3);
     for (int c = 0; c < 3; ++c) {
@@ -62,18 +63,51 @@ void checkUniformRadiance(const Film& film, double expected)
         for (int y = 0; y < film.height(); ++y)
             for (int x = 0; x < film.width(); ++x) pixels.add(film.pixel(x, y).mean()[c]);
         INFO("channel " << c << ": mean " << pixels.mean << " +- " << pixels.standardError() << ", expected "
-                        << expected);
-        CHECK(testing::tTestPValue(pixels, expected) > level);
+                        << expected[c]);
+        CHECK(testing::tTestPValue(pixels, expected[c]) > level);
     }
 }
 
 }  // namespace
 
-TEST_CASE("A1.5 furnace: emitting diffuse walls give radiance Le / (1 - kd) everywhere", "[statistical][A1.5]")
+// Why no "cube of emitting diffuse walls" furnace: next-event estimation at a point near
+// the edge where two emitting walls meet has a second moment ~ 1/distance^2, so over the
+// image the per-sample variance is infinite and no t-test is valid (it failed 2 seeds in 25
+// here). The two furnaces below have bounded per-sample values.
+
+TEST_CASE("A1.5 furnace: inside a diffuse ball around a point light the radiance is kd I / (pi R^2 (1 - kd))",
+          "[statistical][A1.5]")
 {
-    // Le = 0.5, kd = 0.5: L = 0.5 + 0.5 L, so L = 1.
-    const auto scene = testing::sceneFromText(furnaceScene(0.5, 0.5, ""));
-    checkUniformRadiance(renderScene(*scene, 24, 16), 1.0);
+    // Inside a Lambertian sphere every point sees every other with the same form factor, so
+    // after the first bounce the irradiance is uniform: E = (I / R^2) (1 + kd / (1 - kd)).
+    // With I = pi, R = 1: L = kd / (1 - kd) per channel. Every bounce of every path adds the
+    // same bounded amount, and the roulette's weights (kd / max kd) are what make it right.
+    const auto scene = testing::sceneFromText(R"(SBT-raytracer 1.0
+camera { position = (0.1, -0.2, 0.05); viewdir = (0, 0, -1); updir = (0, 1, 0); fov = 90; }
+point_light { position = (0, 0, 0); color = (3.141592653589793, 3.141592653589793, 3.141592653589793); }
+sphere { material = { diffuse = (0.5, 0.25, 0.75); }; }
+)");
+    const Film film = renderScene(*scene, 24, 16);
+    const Vec3 kd(0.5, 0.25, 0.75);
+    checkUniformRadiance(film, kd / (Vec3(1.0) - kd));
+}
+
+TEST_CASE("A1.5 furnace: a diffuse ball in an emitting box is lit the same with a glass and a mirror ball beside it",
+          "[statistical][A1.5]")
+{
+    // Walls emit 1 and reflect nothing, so a convex diffuse ball has radiance kd. The glass
+    // and mirror balls block its shadow rays; the light they hide must come back through
+    // diffuse bounces that pass the glass or the mirror and hit a wall (emission counted
+    // after a specular bounce). Double counting, loss, or wrong weights show as L != kd.
+    const std::string balls =
+        "translate(0, 0, -0.4, scale(0.3, sphere { material = { diffuse = (0.5, 0.25, 0.75); }; }))\n"
+        "translate(0.45, 0.35, -0.4, scale(0.25, sphere { material = { transmissive = (1, 1, 1); index = 1.5; }; }))\n"
+        "translate(-0.45, -0.35, -0.4, scale(0.25, sphere { material = { reflective = (1, 1, 1); }; }))\n";
+    std::string text = furnaceScene(1.0, 0.0, balls);
+    // Zoom in so that every pixel sees the diffuse ball (19 degrees of angular radius).
+    text.replace(text.find("fov = 90"), 8, "fov = 20");
+    const auto scene = testing::sceneFromText(text);
+    checkUniformRadiance(renderScene(*scene, 24, 16), Vec3(0.5, 0.25, 0.75));
 }
 
 TEST_CASE("A1.5 furnace: a glass and a mirror sphere in a pure emitter are invisible (exact)", "[unit][A1.5]")
@@ -86,15 +120,6 @@ TEST_CASE("A1.5 furnace: a glass and a mirror sphere in a pure emitter are invis
         for (int x = 0; x < film.width(); ++x)
             worst = std::max(worst, maxComponent(glm::abs(film.pixel(x, y).mean() - Radiance(1.0))));
     CHECK(worst < 1e-12);
-}
-
-TEST_CASE("A1.5 furnace: a glass sphere in a diffuse furnace is invisible (shadow rays and caustic paths)",
-          "[statistical][A1.5]")
-{
-    // Shadow rays stop at the glass; the light they miss must come back through paths that
-    // pass the glass and hit an emitter. Any double counting or loss shows as L != 1.
-    const auto scene = testing::sceneFromText(furnaceScene(0.5, 0.5, kGlassSphere + kMirrorSphere));
-    checkUniformRadiance(renderScene(*scene, 24, 16), 1.0);
 }
 
 TEST_CASE("A1.2 irradiance under a square light matches the closed form (t-test)", "[statistical][A1.2]")
@@ -148,4 +173,40 @@ point_light { position = (0, 2, 0); color = (4, 8, 12); }
         CHECK(info.attenuation.x == Approx(1.0));
         CHECK(info.attenuation.z == Approx(3.0));
     });
+}
+
+TEST_CASE("A1.3 direct lighting under a square light is (kd / pi) times the closed-form irradiance (t-test)",
+          "[statistical][A1.3]")
+{
+    const auto scene = testing::sceneFromText(R"(SBT-raytracer 1.0
+translate(0, 1, 0, rotate(1, 0, 0, 1.5707963267948966, scale(0.5,
+    square { material = { emissive = (3, 3, 3); }; })))
+point_light { position = (0.5, 0.5, 0.0); color = (0.2, 0.4, 0.6); }
+)");
+    const RayTracer tracer(*scene);
+    const Material floor(MaterialDescription{Vec3(0.5, 0.25, 1.0), Vec3(0.0), Vec3(0.0), Vec3(0.0), 1.0});
+    const std::vector<Vec3> points = {Vec3(0, 0, 0), Vec3(0.4, 0, -0.3)};
+    const double level = testing::sidakLevel(0.01, 3 * int(points.size()));
+    for (const Vec3& P : points) {
+        Hit hit;
+        hit.position = P;
+        hit.normal = Vec3(0, 1, 0);
+        hit.frontFace = true;
+        hit.material = &floor;
+        // Both lights: the square's closed form, plus the point light's I cos / d^2.
+        const double square = 3.0 * testing::rectangleIrradiance(-0.25 - P.x, 0.25 - P.x, -0.25 - P.z, 0.25 - P.z, 1.0);
+        const Vec3 toPoint = Vec3(0.5, 0.5, 0.0) - P;
+        const double d2 = glm::dot(toPoint, toPoint), cosine = toPoint.y / std::sqrt(d2);
+        std::vector<testing::RunningStatistics> channels(3);
+        testing::forEachSample(testing::testSeed(), 20000, [&](long long) {
+            const Radiance radiance = floor.directLighting(tracer, hit);
+            for (int c = 0; c < 3; ++c) channels[std::size_t(c)].add(radiance[c]);
+        });
+        for (int c = 0; c < 3; ++c) {
+            const double expected = floor.kd[c] * kInvPi * (square + Vec3(0.2, 0.4, 0.6)[c] * cosine / d2);
+            INFO("P = (" << P.x << ", " << P.z << ") channel " << c << ": " << channels[std::size_t(c)].mean << " +- "
+                         << channels[std::size_t(c)].standardError() << ", expected " << expected);
+            CHECK(testing::tTestPValue(channels[std::size_t(c)], expected) > level);
+        }
+    }
 }

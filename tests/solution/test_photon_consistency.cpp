@@ -1,4 +1,4 @@
-// A2 as a whole: photon mapping is consistent. Against a converged path-traced image of the
+// A2.6 (with A2.1 - A2.5 beneath it): photon mapping is consistent. Against a converged path-traced image of the
 // same scene, its error beyond noise (the squared bias of the density estimates) falls as
 // the photon counts grow x4, on the diffuse-only box and on cornell-spheres; and at the
 // highest count it agrees with the path tracer block by block within the measured bound.
@@ -87,18 +87,18 @@ void checkBiasShrinks(const std::string& sceneName, long long photons)
 
 }  // namespace
 
-TEST_CASE("A2 consistency: the diffuse box's photon-mapping bias shrinks as photons grow x4", "[statistical][A2]")
+TEST_CASE("A2.6 consistency: the diffuse box's photon-mapping bias shrinks as photons grow x4", "[statistical][A2.6]")
 {
     checkBiasShrinks("cornell-box.ray", 500);
 }
 
-TEST_CASE("A2 consistency: cornell-spheres' photon-mapping bias shrinks as photons grow x4", "[statistical][A2]")
+TEST_CASE("A2.6 consistency: cornell-spheres' photon-mapping bias shrinks as photons grow x4", "[statistical][A2.6]")
 {
     checkBiasShrinks("cornell-spheres.ray", 2000);
 }
 
-TEST_CASE("A2 agreement: with no caustic paths the photon-mapped box matches the path tracer within bias + noise",
-          "[statistical][A2]")
+TEST_CASE("A2.6 agreement: with no caustic paths the photon-mapped box matches the path tracer within bias + noise",
+          "[statistical][A2.6]")
 {
     // The diffuse box has no caustic paths at all. Blocks of 8 x 8 pixels: the difference of
     // block means must lie within 4 standard deviations of the two images' noise plus the
