@@ -14,8 +14,9 @@
 //
 // How it is checked: the grader's tests whose names start with "A1.3" and "A1.5" (in the
 // course repository: tests/solution/test_analytic_scenes.cpp) render scenes with a known
-// answer: a closed "furnace" box whose walls emit Le and reflect kd, which must look
-// uniformly Le / (1 - kd), with and without a glass and a mirror sphere inside.
+// answer: direct light under a square light against its closed form (A1.3); inside a
+// diffuse ball around a point light, radiance kd I / (pi R^2 (1 - kd)); a diffuse ball in a
+// box of emitting walls, radiance kd, with a glass and a mirror ball beside it (A1.5).
 #include "material.h"
 
 #include "lights.h"

@@ -96,13 +96,15 @@ TEST_CASE("A2.2 global map: every diffuse landing is stored with the flux it arr
         std::vector<Photon> stored;
         traceGlobalPhoton(*scene, down, stored);
         REQUIRE(!stored.empty());
-        CHECK(stored[0].position.y == Approx(0.0).margin(1e-9));
-        CHECK(stored[0].flux.z == Approx(3.0));
         CHECK(stored[0].normal.y == Approx(1.0));
         CHECK(stored[0].direction.y == Approx(-1.0));
-        // After the floor the photon goes up (kd 0.5: survives with probability 0.5, weight 1)
-        // and nothing else in the scene is diffuse: at most one photon.
-        CHECK(stored.size() == 1);
+        // Every later landing is on the floor too (the balls are not diffuse), and every
+        // weight on the way is 1 (kd 0.5 survives with probability 0.5; mirror and glass 1).
+        for (const Photon& photon : stored) {
+            CHECK(photon.position.y == Approx(0.0).margin(1e-9));
+            CHECK(photon.flux.x == Approx(1.0));
+            CHECK(photon.flux.z == Approx(3.0));
+        }
     });
     std::vector<Photon> none;
     traceGlobalPhoton(*scene, EmittedPhoton{Ray{Vec3(0, 5, 0), Vec3(0, 1, 0)}, Radiance(1.0)}, none);
