@@ -38,7 +38,11 @@ struct Sphere {
         return kNoHit;
     }
 
-    Vec3 normalAt(const Vec3& position) const { return (position - center) / radius; }
+    // Normalised explicitly: a hit point is off the surface by rounding, and dividing by the
+    // radius would give a normal slightly off unit length. Inside glass, where a ray may be
+    // reflected hundreds of times, that error grows by a factor ~4 per reflection until the
+    // ray is trapped (found by the exact furnace test).
+    Vec3 normalAt(const Vec3& position) const { return glm::normalize(position - center); }
 
     static constexpr double kNoHit = std::numeric_limits<double>::infinity();
 };

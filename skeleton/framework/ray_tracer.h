@@ -17,7 +17,11 @@ public:
 
     const Scene& scene() const { return scene_; }
 
-    static constexpr int kMaxDepth = 256;
+    // Glass can hold a path for long: a ray that enters a sphere at grazing incidence meets
+    // the inside at nearly the critical angle, where Schlick's F is close to 1, so it stays
+    // for ~1 / (1 - F) bounces; the chance that a path is longer than N falls like 1 / N^2.
+    // Cut paths are counted and reported (the header's truncatedPaths).
+    static constexpr int kMaxDepth = 1024;
 
 private:
     const Scene& scene_;

@@ -42,7 +42,7 @@ const std::string kGlassSphere =
 const std::string kMirrorSphere =
     "translate(-0.5, 0.4, 0.3, scale(0.3, sphere { material = { reflective = (1, 1, 1); }; })) \n";  // apart from the glass
 
-Film renderScene(const Scene& scene, int size, int spp)
+Film renderScene(const Scene& scene, int size, int spp, RenderReport* report = nullptr)
 {
     const Camera camera(scene.cameraDescription(), size, size);
     PathIntegrator integrator(scene);
@@ -50,7 +50,8 @@ Film renderScene(const Scene& scene, int size, int spp)
     settings.seed = testing::testSeed();
     settings.estimatesPerPass = spp;
     Film film(size, size);
-    render(camera, integrator, settings, film);
+    const RenderReport done = render(camera, integrator, settings, film);
+    if (report) *report = done;
     return film;
 }
 
@@ -114,12 +115,17 @@ TEST_CASE("A1.5 furnace: a glass and a mirror sphere in a pure emitter are invis
 {
     // Walls emit 1 and reflect nothing: every path ends on a wall and sees exactly 1.
     const auto scene = testing::sceneFromText(furnaceScene(1.0, 0.0, kGlassSphere + kMirrorSphere));
-    const Film film = renderScene(*scene, 24, 8);
-    double worst = 0.0;
+    // The one exception: a path cut at RayTracer::kMaxDepth (inside the glass) brings back 0;
+    // each pixel that is off must be explained by such a cut, and cuts must be rare.
+    RenderReport report;
+    const Film film = renderScene(*scene, 24, 32, &report);
+    std::uint64_t pixelsOff = 0;
     for (int y = 0; y < film.height(); ++y)
         for (int x = 0; x < film.width(); ++x)
-            worst = std::max(worst, maxComponent(glm::abs(film.pixel(x, y).mean() - Radiance(1.0))));
-    CHECK(worst < 1e-12);
+            if (maxComponent(glm::abs(film.pixel(x, y).mean() - Radiance(1.0))) > 1e-12) ++pixelsOff;
+    INFO(pixelsOff << " pixels differ from 1; " << report.counters.truncatedPaths << " paths were cut");
+    CHECK(pixelsOff <= report.counters.truncatedPaths);
+    CHECK(report.counters.truncatedPaths * 100000 <= report.cameraSamples);
 }
 
 TEST_CASE("A1.2 irradiance under a square light matches the closed form (t-test)", "[statistical][A1.2]")
