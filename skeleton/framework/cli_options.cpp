@@ -28,7 +28,7 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const argv[], 
         ("global-photons", po::value(&line.globalPhotons)->default_value(line.globalPhotons), "photons emitted for the global map, per pass")
         ("caustic-photons", po::value(&line.causticPhotons)->default_value(line.causticPhotons), "photons emitted for the caustic map, per pass")
         ("k-nearest", po::value(&line.nearestPhotons)->default_value(line.nearestPhotons), "photons in each radiance estimate")
-        ("max-radius", po::value(&line.maxRadius)->default_value(line.maxRadius), "largest search radius of an estimate, metres")
+        ("max-radius", po::value(&line.maxRadius)->default_value(line.maxRadius, "0.1"), "largest search radius of an estimate, metres")
         ("gather-rays", po::value(&line.gatherRays)->default_value(line.gatherRays), "final-gathering rays per first diffuse hit");
     po::options_description hidden;
     hidden.add_options()("scene", po::value(&line.scenePath)->required(), "scene file");

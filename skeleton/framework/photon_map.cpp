@@ -66,15 +66,23 @@ using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<
 
 }  // namespace
 
-struct PhotonMap::Tree {
+struct PhotonPositionTree {
     PhotonCloud cloud;
     KdTree index;
-    explicit Tree(const std::vector<Photon>& photons)
+    explicit PhotonPositionTree(const std::vector<Photon>& photons)
         : cloud(photons), index(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10))
     {
         index.buildIndex();
     }
 };
+
+namespace {
+std::unique_ptr<PhotonPositionTree> makeTree(const std::vector<Photon>& photons)
+{
+    if (photons.empty()) return nullptr;
+    return std::make_unique<PhotonPositionTree>(photons);
+}
+}  // namespace
 
 PhotonMap::PhotonMap() = default;
 PhotonMap::~PhotonMap() = default;
@@ -85,7 +93,7 @@ void PhotonMap::build(std::vector<Photon> photons)
 {
     tree_.reset();
     photons_ = std::move(photons);
-    if (!photons_.empty()) tree_ = std::make_unique<Tree>(photons_);
+    tree_ = makeTree(photons_);
 }
 
 NearbyPhotons PhotonMap::nearest(const Vec3& point, int k, double maxRadius) const
@@ -107,16 +115,6 @@ NearbyPhotons PhotonMap::nearest(const Vec3& point, int k, double maxRadius) con
     return result;
 }
 
-struct PrecomputedRadiance::Tree {
-    PhotonCloud cloud;
-    KdTree index;
-    explicit Tree(const std::vector<Photon>& points)
-        : cloud(points), index(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10))
-    {
-        index.buildIndex();
-    }
-};
-
 PrecomputedRadiance::PrecomputedRadiance() = default;
 PrecomputedRadiance::~PrecomputedRadiance() = default;
 PrecomputedRadiance::PrecomputedRadiance(PrecomputedRadiance&&) noexcept = default;
@@ -124,8 +122,7 @@ PrecomputedRadiance& PrecomputedRadiance::operator=(PrecomputedRadiance&&) noexc
 
 void PrecomputedRadiance::buildTree()
 {
-    tree_.reset();
-    if (!points_.empty()) tree_ = std::make_unique<Tree>(points_);
+    tree_ = makeTree(points_);
 }
 
 Radiance PrecomputedRadiance::at(const Vec3& position, const Vec3& normal, double maxRadius) const

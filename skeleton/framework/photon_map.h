@@ -15,6 +15,10 @@ namespace caustic {
 
 class Material;
 
+// A kd-tree over photon positions (nanoflann's, defined in photon_map.cpp); shared by the
+// photon map and the precomputed radiance, whose destructors live where it is complete.
+struct PhotonPositionTree;
+
 // A photon stored where it landed on a diffuse surface.
 struct Photon {
     Vec3 position{0.0};
@@ -50,9 +54,8 @@ public:
     std::size_t size() const { return photons_.size(); }
 
 private:
-    struct Tree;
     std::vector<Photon> photons_;
-    std::unique_ptr<Tree> tree_;
+    std::unique_ptr<PhotonPositionTree> tree_;
 };
 
 // The global map's reflected radiance, estimated once at every `stride`-th photon
@@ -80,9 +83,8 @@ public:
 
 private:
     void buildTree();
-    struct Tree;
     std::vector<Photon> points_;  // position, normal, and the radiance in `flux`
-    std::unique_ptr<Tree> tree_;
+    std::unique_ptr<PhotonPositionTree> tree_;
 };
 
 // Runs f(i) for i in [0, count) on `threads` threads.

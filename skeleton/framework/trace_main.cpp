@@ -99,6 +99,7 @@ int run(int argc, char** argv)
     if (!notImplemented.empty()) metadata.text["notImplemented"] = notImplemented;
 
     const std::filesystem::path exrPath = writeResult(line->outputPath, film, metadata);
+    const bool rescued = exrPath != std::filesystem::path(line->outputPath);
     std::filesystem::path pngPath = exrPath;
     pngPath.replace_extension(".png");
     writePngPreview(pngPath, film);
@@ -116,7 +117,7 @@ int run(int argc, char** argv)
                     report.counters.rays / report.seconds * 1e-6);
         std::printf("  wrote %s\n  wrote %s\n", exrPath.c_str(), pngPath.c_str());
     }
-    return 0;
+    return rescued ? 3 : 0;  // 3: the image is safe, but not where it was asked for
 }
 
 }  // namespace
