@@ -31,8 +31,7 @@ Radiance gatheredRadiance(const PhotonContext& context, const Ray& ray, int dept
     // Emission reached here is not counted: straight from a light it is direct lighting,
     // through mirrors and glass it is a caustic (the caustic map has it).
     Radiance radiance(0.0);
-    if (material.diffuseProbability > 0.0)
-        radiance = context.globalRadianceAt(hit);
+    if (material.diffuseProbability > 0.0) radiance = context.globalRadianceAt(hit);
     // A diffuse surface ends the gathering ray; mirrors and glass pass it on.
     if (material.reflectProbability + material.transmitProbability == 0.0 || depth >= RayTracer::kMaxDepth)
         return radiance;

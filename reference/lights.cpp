@@ -36,7 +36,10 @@ PointLight::PointLight(const Scene& scene, const PointLightDescription& descript
 {
 }
 
-Vec3 PointLight::getDirection(const Vec3& P) const { return glm::normalize(position - P); }
+Vec3 PointLight::getDirection(const Vec3& P) const
+{
+    return glm::normalize(position - P);
+}
 
 Radiance PointLight::getAttenuation(const Vec3& P) const
 {

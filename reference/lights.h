@@ -28,8 +28,8 @@ class Scene;
 // <<< solution A1.2 (fix (b): the struct that one call returns)
 // Everything about one light point as seen from a shading point P.
 struct LightInformation {
-    Vec3 direction{0.0};        // unit, from P towards the light point
-    double distance = 0.0;      // from P to the light point; +infinity when not known
+    Vec3 direction{0.0};  // unit, from P towards the light point
+    double distance = 0.0;  // from P to the light point; +infinity when not known
     Radiance attenuation{0.0};  // see Light::getAttenuation
 };
 
@@ -110,7 +110,7 @@ public:
     LightInformation getAllLightInformation(const Vec3& P) const override;
     // >>>
 
-    const Parallelogram square;      // corner, edges, unit normal: see primitives.h
+    const Parallelogram square;  // corner, edges, unit normal: see primitives.h
     const Radiance emittedRadiance;  // Le [W / (m^2 sr)]
 };
 

@@ -69,8 +69,7 @@ Ray scatterDielectric(const Material& material, const Ray& ray, const Hit& hit)
         const double cosAir = entering ? -glm::dot(ray.direction, normal) : -glm::dot(*refracted, normal);
         reflectance = schlickReflectance(cosAir, material.index);
     }
-    if (uniform01() < reflectance)
-        return spawnRay(hit.position, hit.normal, reflectDirection(ray.direction, normal));
+    if (uniform01() < reflectance) return spawnRay(hit.position, hit.normal, reflectDirection(ray.direction, normal));
     return spawnRay(hit.position, hit.normal, *refracted);
 }
 
@@ -107,8 +106,7 @@ Scatter Material::scatter(const Ray& ray, const Hit& hit) const
     // >>>
 }
 
-Radiance Material::shade(const RayTracer& tracer, const Ray& ray, const Hit& hit,
-                         const PathState& path) const
+Radiance Material::shade(const RayTracer& tracer, const Ray& ray, const Hit& hit, const PathState& path) const
 {
     Radiance radiance(0.0);
     // Emission is counted only when no direct-lighting estimate already covered it.

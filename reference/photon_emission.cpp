@@ -46,7 +46,8 @@ EmittedPhoton emitPhoton(const PointLight& light)
     const double z = 1.0 - 2.0 * uniform01();
     const double phi = 2.0 * kPi * uniform01();
     const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
-    return EmittedPhoton{Ray{light.position, Vec3(r * std::cos(phi), r * std::sin(phi), z)}, 4.0 * kPi * light.intensity};
+    return EmittedPhoton{Ray{light.position, Vec3(r * std::cos(phi), r * std::sin(phi), z)},
+                         4.0 * kPi * light.intensity};
     // === stub
     //: // TODO(A2.1): a direction uniform over the sphere from light.position, and the light's
     //: // whole emitted power. See handouts/assignment.md §A2.1 Photon emission.

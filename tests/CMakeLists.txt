@@ -104,3 +104,16 @@ add_executable(photon-map-benchmark benchmark/photon_map_benchmark.cpp)
 target_link_libraries(photon-map-benchmark PRIVATE reference-objects Boost::headers)
 target_compile_definitions(photon-map-benchmark PRIVATE CAUSTIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(photon-map-benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+# ---- Style: every C++ file follows the checked-in .clang-format -------------------------
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  file(GLOB_RECURSE caustic_cxx_files CONFIGURE_DEPENDS
+    "${PROJECT_SOURCE_DIR}/skeleton/*.cpp" "${PROJECT_SOURCE_DIR}/skeleton/*.h"
+    "${PROJECT_SOURCE_DIR}/reference/*.cpp" "${PROJECT_SOURCE_DIR}/reference/*.h"
+    "${PROJECT_SOURCE_DIR}/tests/*.cpp" "${PROJECT_SOURCE_DIR}/tests/*.h")
+  add_test(NAME "style: every C++ file is formatted by the checked-in .clang-format"
+    COMMAND "${CLANG_FORMAT}" --dry-run --Werror ${caustic_cxx_files}
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties("style: every C++ file is formatted by the checked-in .clang-format" PROPERTIES LABELS unit)
+endif()

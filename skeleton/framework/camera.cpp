@@ -3,8 +3,11 @@
 namespace caustic {
 
 Camera::Camera(const CameraDescription& description, int width, int height)
-    : position_(description.position), width_(width), height_(height),
-      inverseWidth_(1.0 / width), inverseHeight_(1.0 / height)
+    : position_(description.position),
+      width_(width),
+      height_(height),
+      inverseWidth_(1.0 / width),
+      inverseHeight_(1.0 / height)
 {
     forward_ = glm::normalize(description.viewDirection);
     // Gram-Schmidt: the file's updir need only be roughly up.

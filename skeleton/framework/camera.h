@@ -29,8 +29,8 @@ public:
 private:
     Vec3 position_;
     Vec3 forward_;  // unit view direction
-    Vec3 right_;    // half the image plane's width at distance 1, pointing right
-    Vec3 up_;       // half its height, pointing up
+    Vec3 right_;  // half the image plane's width at distance 1, pointing right
+    Vec3 up_;  // half its height, pointing up
     int width_, height_;
     double inverseWidth_, inverseHeight_;
 };

@@ -14,22 +14,26 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const argv[], 
     CommandLine line;
     int width = 0, height = 0, passes = 0, spp = 0;
     po::options_description visible("Options");
-    visible.add_options()
-        ("help,h", "show this help")
-        ("output,o", po::value(&line.outputPath)->required(), "output OpenEXR file (a PNG preview is written beside it)")
-        ("method,m", po::value(&line.method)->default_value(line.method), "light transport: path | photon")
-        ("spp,s", po::value(&spp), "camera samples per pixel, per pass (default: path 64, photon 4)")
-        ("passes,p", po::value(&passes), "independent passes (photon: default 8; path: default 1)")
-        ("seed", po::value(&line.seed)->default_value(line.seed), "random seed; the same seed gives the same image")
-        ("threads,t", po::value(&line.threads)->default_value(0), "worker threads (0: all cores)")
-        ("width,W", po::value(&width), "image width in pixels (default 256)")
-        ("height,H", po::value(&height), "image height in pixels (default: width / the camera's aspect ratio)")
-        ("quiet,q", po::bool_switch(&line.quiet), "no progress bar and no summary")
-        ("global-photons", po::value(&line.globalPhotons)->default_value(line.globalPhotons), "photons emitted for the global map, per pass")
-        ("caustic-photons", po::value(&line.causticPhotons)->default_value(line.causticPhotons), "photons emitted for the caustic map, per pass")
-        ("k-nearest", po::value(&line.nearestPhotons)->default_value(line.nearestPhotons), "photons in each radiance estimate")
-        ("max-radius", po::value(&line.maxRadius)->default_value(line.maxRadius, "0.1"), "largest search radius of an estimate, metres")
-        ("gather-rays", po::value(&line.gatherRays)->default_value(line.gatherRays), "final-gathering rays per first diffuse hit");
+    visible.add_options()("help,h", "show this help")("output,o", po::value(&line.outputPath)->required(),
+                                                      "output OpenEXR file (a PNG preview is written beside it)")(
+        "method,m", po::value(&line.method)->default_value(line.method), "light transport: path | photon")(
+        "spp,s", po::value(&spp), "camera samples per pixel, per pass (default: path 64, photon 4)")(
+        "passes,p", po::value(&passes), "independent passes (photon: default 8; path: default 1)")(
+        "seed", po::value(&line.seed)->default_value(line.seed), "random seed; the same seed gives the same image")(
+        "threads,t", po::value(&line.threads)->default_value(0), "worker threads (0: all cores)")(
+        "width,W", po::value(&width), "image width in pixels (default 256)")(
+        "height,H", po::value(&height), "image height in pixels (default: width / the camera's aspect ratio)")(
+        "quiet,q", po::bool_switch(&line.quiet), "no progress bar and no summary")(
+        "global-photons", po::value(&line.globalPhotons)->default_value(line.globalPhotons),
+        "photons emitted for the global map, per pass")(
+        "caustic-photons", po::value(&line.causticPhotons)->default_value(line.causticPhotons),
+        "photons emitted for the caustic map, per pass")(
+        "k-nearest", po::value(&line.nearestPhotons)->default_value(line.nearestPhotons),
+        "photons in each radiance estimate")("max-radius",
+                                             po::value(&line.maxRadius)->default_value(line.maxRadius, "0.1"),
+                                             "largest search radius of an estimate, metres")(
+        "gather-rays", po::value(&line.gatherRays)->default_value(line.gatherRays),
+        "final-gathering rays per first diffuse hit");
     po::options_description hidden;
     hidden.add_options()("scene", po::value(&line.scenePath)->required(), "scene file");
     po::options_description all;

@@ -14,7 +14,7 @@ struct CommandLine {
     std::optional<int> spp;  // camera samples per pixel, per pass (default: path 64, photon 4)
     std::optional<int> passes;  // independent passes (photon mapping's unit of independence)
     std::uint64_t seed = 1;
-    int threads = 0;         // 0: all cores
+    int threads = 0;  // 0: all cores
     std::optional<int> width, height;
     bool quiet = false;
 
@@ -22,9 +22,9 @@ struct CommandLine {
     // Defaults chosen on cornell-spheres for the least time to relMSE 0.01 (handouts/performance.md).
     long long globalPhotons = 25000;
     long long causticPhotons = 200000;
-    int nearestPhotons = 50;         // k of the k-nearest-neighbour density estimate
-    double maxRadius = 0.1;          // metres: the search never looks further
-    int gatherRays = 4;              // final-gathering rays per first diffuse hit
+    int nearestPhotons = 50;  // k of the k-nearest-neighbour density estimate
+    double maxRadius = 0.1;  // metres: the search never looks further
+    int gatherRays = 4;  // final-gathering rays per first diffuse hit
 };
 
 // Parses argv. Returns nothing and sets exitCode when the program should stop (after

@@ -21,8 +21,7 @@ const char* const kVarianceChannels[3] = {"variance.R", "variance.G", "variance.
 std::uint8_t toSrgb8(double linear)
 {
     const double clamped = std::clamp(linear, 0.0, 1.0);
-    const double encoded =
-        clamped <= 0.0031308 ? 12.92 * clamped : 1.055 * std::pow(clamped, 1.0 / 2.4) - 0.055;
+    const double encoded = clamped <= 0.0031308 ? 12.92 * clamped : 1.055 * std::pow(clamped, 1.0 / 2.4) - 0.055;
     return static_cast<std::uint8_t>(std::lround(255.0 * encoded));
 }
 
@@ -61,8 +60,8 @@ void writeFilmExr(const std::filesystem::path& path, const Film& film, const Ima
         for (int c = 0; c < 6; ++c) {
             const char* name = c < 3 ? kMeanChannels[c] : kVarianceChannels[c - 3];
             header.channels().insert(name, Imf::Channel(Imf::FLOAT));
-            frameBuffer.insert(name, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(planes[c].data()),
-                                                sizeof(float), sizeof(float) * w));
+            frameBuffer.insert(name, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(planes[c].data()), sizeof(float),
+                                                sizeof(float) * w));
         }
         Imf::OutputFile file(path.c_str(), header);
         file.setFrameBuffer(frameBuffer);
@@ -86,7 +85,8 @@ ChannelImage readExr(const std::filesystem::path& path)
             plane.resize(std::size_t(image.width) * image.height);
             char* base = reinterpret_cast<char*>(plane.data()) -
                          (std::ptrdiff_t(window.min.x) + std::ptrdiff_t(window.min.y) * image.width) * sizeof(float);
-            frameBuffer.insert(channel.name(), Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * image.width));
+            frameBuffer.insert(channel.name(),
+                               Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * image.width));
         }
         file.setFrameBuffer(frameBuffer);
         file.readPixels(window.min.y, window.max.y);

@@ -11,10 +11,10 @@ class RayTracer;
 
 // What the tracer knows about the path that reached the current hit.
 struct PathState {
-    int depth = 0;               // number of bounces before this hit (0 for camera rays)
+    int depth = 0;  // number of bounces before this hit (0 for camera rays)
     bool countsEmission = true;  // false after a diffuse bounce: direct lighting at that
-                                 // bounce already counted light reaching it straight from
-                                 // a light, so hitting the light now would count it twice
+        // bounce already counted light reaching it straight from
+        // a light, so hitting the light now would count it twice
 
     PathState afterSpecularBounce() const { return PathState{depth + 1, true}; }
     PathState afterDiffuseBounce() const { return PathState{depth + 1, false}; }
@@ -59,8 +59,7 @@ public:
     Scatter scatter(const Ray& ray, const Hit& hit) const;
 
     // Radiance leaving the hit point towards ray.origin (the student's main task).
-    Radiance shade(const RayTracer& tracer, const Ray& ray, const Hit& hit,
-                   const PathState& path) const;
+    Radiance shade(const RayTracer& tracer, const Ray& ray, const Hit& hit, const PathState& path) const;
 
     // Light arriving straight from the scene's lights at a diffuse point, reflected
     // towards the viewer (the student's direct-lighting task).

@@ -1,10 +1,10 @@
 #include "not_implemented.h"
 
+#include <unistd.h>
 #include <cstdio>
 #include <cstring>
 #include <mutex>
 #include <set>
-#include <unistd.h>
 
 namespace caustic {
 

@@ -10,10 +10,7 @@ class PathIntegrator final : public Integrator {
 public:
     explicit PathIntegrator(const Scene& scene) : tracer_(scene) {}
 
-    Radiance cameraRadiance(const Ray& cameraRay) const override
-    {
-        return tracer_.traceRay(cameraRay, PathState{});
-    }
+    Radiance cameraRadiance(const Ray& cameraRay) const override { return tracer_.traceRay(cameraRay, PathState{}); }
 
 private:
     RayTracer tracer_;

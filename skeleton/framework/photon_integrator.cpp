@@ -104,8 +104,10 @@ void PhotonIntegrator::beginPass(int pass, int threads)
     const auto start = std::chrono::steady_clock::now();
     // Two streams per pass, one per map: the maps of a pass are independent of each other
     // and of every other pass.
-    globalMap_.build(tracePhotons(scene_, settings_.globalPhotons, false, settings_.seed, 2 * std::uint64_t(pass), threads));
-    causticMap_.build(tracePhotons(scene_, settings_.causticPhotons, true, settings_.seed, 2 * std::uint64_t(pass) + 1, threads));
+    globalMap_.build(
+        tracePhotons(scene_, settings_.globalPhotons, false, settings_.seed, 2 * std::uint64_t(pass), threads));
+    causticMap_.build(
+        tracePhotons(scene_, settings_.causticPhotons, true, settings_.seed, 2 * std::uint64_t(pass) + 1, threads));
     globalRadiance_.build(globalMap_, settings_.precomputeStride, threads, [&](const Photon& photon) {
         Hit hit;
         hit.position = photon.position;
@@ -119,7 +121,8 @@ void PhotonIntegrator::beginPass(int pass, int threads)
 
 Radiance PhotonIntegrator::cameraRadiance(const Ray& cameraRay) const
 {
-    const PhotonContext context{tracer_, globalMap_, causticMap_, globalRadiance_, settings_.lookup, settings_.gatherRays};
+    const PhotonContext context{tracer_,         globalMap_,       causticMap_,
+                                globalRadiance_, settings_.lookup, settings_.gatherRays};
     return photonMappedRadiance(context, cameraRay, PathState{});
 }
 

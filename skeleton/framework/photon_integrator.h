@@ -9,7 +9,7 @@
 namespace caustic {
 
 struct PhotonSettings {
-    long long globalPhotons = 25000;   // emitted per pass for the global map
+    long long globalPhotons = 25000;  // emitted per pass for the global map
     long long causticPhotons = 200000;  // emitted per pass for the caustic map
     PhotonLookup lookup{50, 0.1};
     int gatherRays = 4;

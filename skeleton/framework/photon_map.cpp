@@ -23,7 +23,10 @@ struct PhotonCloud {
     std::size_t kdtree_get_point_count() const { return positions.size(); }
     double kdtree_get_pt(std::size_t i, std::size_t dimension) const { return positions[i][int(dimension)]; }
     template <class Box>
-    bool kdtree_get_bbox(Box&) const { return false; }
+    bool kdtree_get_bbox(Box&) const
+    {
+        return false;
+    }
 };
 
 // nanoflann's KNNResultSet, but with the search ball starting at maxRadius, so that the

@@ -23,8 +23,8 @@ struct PhotonPositionTree;
 struct Photon {
     Vec3 position{0.0};
     Vec3 direction{0.0};  // unit direction of travel (towards the surface)
-    Vec3 normal{0.0};     // the surface's normal on the side the photon arrived from
-    Radiance flux{0.0};   // power carried [W], per channel
+    Vec3 normal{0.0};  // the surface's normal on the side the photon arrived from
+    Radiance flux{0.0};  // power carried [W], per channel
     const Material* material = nullptr;  // the surface it landed on
 };
 
@@ -32,7 +32,7 @@ struct Photon {
 struct NearbyPhotons {
     std::vector<const Photon*> photons;
     std::vector<double> distancesSquared;  // to the query point, same order
-    double radiusSquared = 0.0;            // the search disc: min(k-th distance, maxRadius)^2
+    double radiusSquared = 0.0;  // the search disc: min(k-th distance, maxRadius)^2
 };
 
 class PhotonMap {

@@ -32,8 +32,8 @@ struct EmittedPhoton {
 
 // Settings of the density estimate and of final gathering (from the command line).
 struct PhotonLookup {
-    int nearestPhotons = 50;   // k
-    double maxRadius = 0.1;    // metres
+    int nearestPhotons = 50;  // k
+    double maxRadius = 0.1;  // metres
 };
 
 // Everything the eye pass needs in one place.

@@ -1,13 +1,12 @@
 #include "progress_bar.h"
 
-#include <cstdio>
 #include <unistd.h>
+#include <cstdio>
 
 namespace caustic {
 
 ProgressBar::ProgressBar(bool enabled, std::string label)
-    : enabled_(enabled && isatty(fileno(stderr))), label_(std::move(label)),
-      start_(std::chrono::steady_clock::now())
+    : enabled_(enabled && isatty(fileno(stderr))), label_(std::move(label)), start_(std::chrono::steady_clock::now())
 {
 }
 
@@ -20,8 +19,8 @@ void ProgressBar::update(double fraction)
     std::string bar(filled, '#');
     bar.resize(kWidth, '.');
     if (fraction > 0.0)
-        std::fprintf(stderr, "\r%s [%s] %3.0f%%  %.1fs elapsed, ETA %.1fs   ", label_.c_str(),
-                     bar.c_str(), 100.0 * fraction, elapsed, elapsed * (1.0 - fraction) / fraction);
+        std::fprintf(stderr, "\r%s [%s] %3.0f%%  %.1fs elapsed, ETA %.1fs   ", label_.c_str(), bar.c_str(),
+                     100.0 * fraction, elapsed, elapsed * (1.0 - fraction) / fraction);
     else
         std::fprintf(stderr, "\r%s [%s]   0%%  %.1fs elapsed   ", label_.c_str(), bar.c_str(), elapsed);
     std::fflush(stderr);

@@ -13,7 +13,7 @@ public:
     // Draws nothing unless `enabled` and stderr is a terminal.
     ProgressBar(bool enabled, std::string label);
     void update(double fraction);  // fraction done, in [0, 1]
-    void finish();                 // clears the line
+    void finish();  // clears the line
 
 private:
     bool enabled_;

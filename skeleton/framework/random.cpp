@@ -38,21 +38,24 @@ ScopedRandomStream::ScopedRandomStream(RandomStream& stream) : previous_(current
     currentStream = &stream;
 }
 
-ScopedRandomStream::~ScopedRandomStream() { currentStream = previous_; }
+ScopedRandomStream::~ScopedRandomStream()
+{
+    currentStream = previous_;
+}
 
 double uniform01()
 {
     if (currentStream == nullptr) {
-        std::fputs("caustic: uniform01() called with no random stream installed "
-                   "(framework bug: wrap the call in a ScopedRandomStream)\n",
-                   stderr);
+        std::fputs(
+            "caustic: uniform01() called with no random stream installed "
+            "(framework bug: wrap the call in a ScopedRandomStream)\n",
+            stderr);
         std::abort();
     }
     return currentStream->nextDouble();
 }
 
-RandomStream makeStream(std::uint64_t seed, StreamDomain domain, std::uint64_t index0,
-                        std::uint64_t index1)
+RandomStream makeStream(std::uint64_t seed, StreamDomain domain, std::uint64_t index0, std::uint64_t index1)
 {
     return RandomStream(seed ^ (static_cast<std::uint64_t>(domain) << 56), index0, index1);
 }

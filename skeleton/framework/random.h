@@ -60,7 +60,6 @@ private:
 double uniform01();
 
 // Makes a stream key from a domain and two indices (e.g. pixel and sample).
-RandomStream makeStream(std::uint64_t seed, StreamDomain domain, std::uint64_t index0,
-                        std::uint64_t index1);
+RandomStream makeStream(std::uint64_t seed, StreamDomain domain, std::uint64_t index0, std::uint64_t index1);
 
 }  // namespace caustic

@@ -16,13 +16,13 @@ struct Ray {
 
 // The nearest intersection of a ray with the scene.
 struct Hit {
-    double t = 0.0;            // distance along the ray (direction is unit, so metres)
-    Vec3 position{0.0};        // world-space hit point
-    Vec3 normal{0.0};          // unit geometric normal: a sphere's points outward, a
-                               // square's is its transformed +z; NOT flipped to face the ray
-    bool frontFace = true;     // true when the ray arrives against `normal` (dot < 0)
+    double t = 0.0;  // distance along the ray (direction is unit, so metres)
+    Vec3 position{0.0};  // world-space hit point
+    Vec3 normal{0.0};  // unit geometric normal: a sphere's points outward, a
+        // square's is its transformed +z; NOT flipped to face the ray
+    bool frontFace = true;  // true when the ray arrives against `normal` (dot < 0)
     const Material* material = nullptr;
-    int primitive = -1;        // index of the primitive in Scene::primitives()
+    int primitive = -1;  // index of the primitive in Scene::primitives()
 
     // The normal on the side the ray came from: use it for shading and for spawning
     // reflected rays; its negation for refracted ones.

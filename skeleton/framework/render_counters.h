@@ -7,7 +7,7 @@
 namespace caustic {
 
 struct RenderCounters {
-    std::uint64_t rays = 0;            // closest-hit and shadow rays
+    std::uint64_t rays = 0;  // closest-hit and shadow rays
     std::uint64_t truncatedPaths = 0;  // paths that reached RayTracer::kMaxDepth
 
     RenderCounters& operator+=(const RenderCounters& other)
@@ -20,6 +20,9 @@ struct RenderCounters {
 
 // This thread's counters (an inline thread_local: one TLS access, no call, on the hot path).
 inline thread_local RenderCounters threadRenderCounters;
-inline RenderCounters& threadCounters() { return threadRenderCounters; }
+inline RenderCounters& threadCounters()
+{
+    return threadRenderCounters;
+}
 
 }  // namespace caustic

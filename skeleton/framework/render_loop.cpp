@@ -48,14 +48,12 @@ std::uint64_t renderTile(const TileWork& work, int tileX, int tileY)
                 for (int m = 0; m < s.samplesPerEstimate; ++m) {
                     const std::uint64_t sampleIndex =
                         (std::uint64_t(work.pass) * s.estimatesPerPass + e) * s.samplesPerEstimate + m;
-                    RandomStream stream =
-                        makeStream(s.seed, StreamDomain::CameraSample, pixelIndex, sampleIndex);
+                    RandomStream stream = makeStream(s.seed, StreamDomain::CameraSample, pixelIndex, sampleIndex);
                     ScopedRandomStream installed(stream);
                     // Box filter: a uniform position in the pixel's square.
                     const double px = x + stream.nextDouble();
                     const double py = y + stream.nextDouble();
-                    const Radiance radiance =
-                        work.integrator.cameraRadiance(work.camera.generateRay(px, py));
+                    const Radiance radiance = work.integrator.cameraRadiance(work.camera.generateRay(px, py));
                     if (isValidRadiance(radiance)) {
                         sum += radiance;
                         ++good;
@@ -78,8 +76,7 @@ int resolveThreadCount(int threads)
     return std::max(1u, std::thread::hardware_concurrency());
 }
 
-RenderReport render(const Camera& camera, Integrator& integrator,
-                    const RenderSettings& settings, Film& film)
+RenderReport render(const Camera& camera, Integrator& integrator, const RenderSettings& settings, Film& film)
 {
     const auto start = std::chrono::steady_clock::now();
     const int threadCount = resolveThreadCount(settings.threads);

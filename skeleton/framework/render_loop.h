@@ -11,12 +11,12 @@
 namespace caustic {
 
 struct RenderSettings {
-    int passes = 1;               // independent passes (integrator.beginPass before each)
-    int estimatesPerPass = 1;     // independent estimates per pixel in one pass
-    int samplesPerEstimate = 1;   // camera samples averaged into one estimate
+    int passes = 1;  // independent passes (integrator.beginPass before each)
+    int estimatesPerPass = 1;  // independent estimates per pixel in one pass
+    int samplesPerEstimate = 1;  // camera samples averaged into one estimate
     std::uint64_t seed = 0;
-    int threads = 0;              // 0: all cores
-    bool showProgress = false;    // progress bar with ETA on stderr
+    int threads = 0;  // 0: all cores
+    bool showProgress = false;  // progress bar with ETA on stderr
 };
 
 struct RenderReport {
@@ -29,8 +29,7 @@ struct RenderReport {
 // Renders into `film`. Each camera sample draws from its own stream, keyed by (seed,
 // pixel, global sample index), and each pixel's estimates are added in a fixed order, so
 // the film is bit-identical for any thread count.
-RenderReport render(const Camera& camera, Integrator& integrator,
-                    const RenderSettings& settings, Film& film);
+RenderReport render(const Camera& camera, Integrator& integrator, const RenderSettings& settings, Film& film);
 
 // The number of worker threads `threads` asks for (0 means all cores).
 int resolveThreadCount(int threads);

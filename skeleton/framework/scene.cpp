@@ -18,16 +18,21 @@ std::string locationText(const SourceLocation& where)
     return text.str();
 }
 
-Vec3 transformPoint(const glm::dmat4& m, const Vec3& p) { return Vec3(m * glm::dvec4(p, 1.0)); }
-Vec3 transformVector(const glm::dmat4& m, const Vec3& v) { return Vec3(m * glm::dvec4(v, 0.0)); }
+Vec3 transformPoint(const glm::dmat4& m, const Vec3& p)
+{
+    return Vec3(m * glm::dvec4(p, 1.0));
+}
+Vec3 transformVector(const glm::dmat4& m, const Vec3& v)
+{
+    return Vec3(m * glm::dvec4(v, 0.0));
+}
 
 // A sphere stays a sphere only under a similarity transform (rotation, uniform scale,
 // translation). Anything else is an ellipsoid, which caustic does not render.
 Sphere worldSphere(const ShapeDescription& shape)
 {
     const glm::dmat3 linear(shape.objectToWorld);
-    const double sx = glm::length(linear[0]), sy = glm::length(linear[1]),
-                 sz = glm::length(linear[2]);
+    const double sx = glm::length(linear[0]), sy = glm::length(linear[1]), sz = glm::length(linear[2]);
     const double tolerance = 1e-9 * std::max({sx, sy, sz});
     const bool orthogonal = std::abs(glm::dot(linear[0], linear[1])) <= tolerance * sx &&
                             std::abs(glm::dot(linear[0], linear[2])) <= tolerance * sx &&
@@ -98,8 +103,7 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& description)
     for (std::size_t i = 0; i < scene->squares_.size(); ++i) {
         const Material& material = scene->squareMaterial(i);
         if (material.isEmissive())
-            scene->lights_.push_back(
-                std::make_unique<AreaLight>(*scene, scene->squares_[i], material.ke));
+            scene->lights_.push_back(std::make_unique<AreaLight>(*scene, scene->squares_[i], material.ke));
     }
     return scene;
 }

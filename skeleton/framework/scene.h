@@ -30,10 +30,7 @@ public:
 
     // Nearest hit with t in (tMin, tMax); false if none.
     bool intersect(const Ray& ray, double tMin, double tMax, Hit& hit) const;
-    bool intersect(const Ray& ray, Hit& hit) const
-    {
-        return intersect(ray, 0.0, Sphere::kNoHit, hit);
-    }
+    bool intersect(const Ray& ray, Hit& hit) const { return intersect(ray, 0.0, Sphere::kNoHit, hit); }
 
     // True when something blocks the open segment between two points. `from` may lie on a
     // surface: hits within a small distance of either end are ignored.

@@ -16,9 +16,8 @@ const char* const kChannels[3] = {"red", "green", "blue"};
 std::string energyMessage(const MaterialDescription& m, int c, double sum)
 {
     return "diffuse + reflective + transmissive exceeds 1 in the " + std::string(kChannels[c]) +
-           " channel: " + formatNumber(m.diffuse[c]) + " + " + formatNumber(m.reflective[c]) +
-           " + " + formatNumber(m.transmissive[c]) + " = " + formatNumber(sum) +
-           " (the surface would create energy)";
+           " channel: " + formatNumber(m.diffuse[c]) + " + " + formatNumber(m.reflective[c]) + " + " +
+           formatNumber(m.transmissive[c]) + " = " + formatNumber(sum) + " (the surface would create energy)";
 }
 
 }  // namespace
@@ -31,8 +30,7 @@ MaterialDescription readMaterialBlock(SceneReader& reader, const Token& material
         if (key == "index") {
             material.index = reader.readNumber("'index'");
             if (material.index < 1.0) {
-                reader.fail(start, "index of refraction must be >= 1, found " +
-                                       formatNumber(material.index));
+                reader.fail(start, "index of refraction must be >= 1, found " + formatNumber(material.index));
             }
             return true;
         }
@@ -41,13 +39,14 @@ MaterialDescription readMaterialBlock(SceneReader& reader, const Token& material
         for (int c = 0; c < 3; ++c) {
             if (value[c] < 0.0 || (!emissive && value[c] > 1.0)) {
                 reader.fail(start, key + (emissive ? " must be >= 0" : " must be in [0, 1]") +
-                                       " in each channel, found " + formatNumber(value[c]) +
-                                       " in the " + kChannels[c] + " channel");
+                                       " in each channel, found " + formatNumber(value[c]) + " in the " + kChannels[c] +
+                                       " channel");
             }
         }
         if (emissive && kind == ShapeKind::Sphere && !isZero(value)) {
-            reader.fail(keyToken, "only squares may emit light (area lights are emissive squares); "
-                                  "a sphere's emissive must be (0, 0, 0)");
+            reader.fail(keyToken,
+                        "only squares may emit light (area lights are emissive squares); "
+                        "a sphere's emissive must be (0, 0, 0)");
         }
         if (key == "diffuse") material.diffuse = value;
         if (key == "reflective") material.reflective = value;
@@ -88,16 +87,16 @@ CameraDescription readCameraBlock(SceneReader& reader, const Token& keyword)
         } else if (key == "fov") {
             camera.fovDegrees = reader.readNumber(what);
             if (!(camera.fovDegrees > 0.0 && camera.fovDegrees < 180.0)) {
-                reader.fail(start, "fov is the vertical field of view in degrees and must be in "
-                                   "(0, 180), found " +
-                                       formatNumber(camera.fovDegrees));
+                reader.fail(start,
+                            "fov is the vertical field of view in degrees and must be in "
+                            "(0, 180), found " +
+                                formatNumber(camera.fovDegrees));
             }
         } else {
             camera.aspectRatio = reader.readNumber(what);
             camera.aspectRatioGiven = true;
             if (!(camera.aspectRatio > 0.0)) {
-                reader.fail(start,
-                            "aspectratio must be > 0, found " + formatNumber(camera.aspectRatio));
+                reader.fail(start, "aspectratio must be > 0, found " + formatNumber(camera.aspectRatio));
             }
         }
         return true;
@@ -108,9 +107,8 @@ CameraDescription readCameraBlock(SceneReader& reader, const Token& keyword)
     const glm::dvec3 view = safeNormalize(camera.viewDirection);
     const glm::dvec3 up = safeNormalize(camera.upDirection);
     if (glm::length(glm::cross(view, up)) < kParallelTolerance) {
-        std::string message = "updir " + formatVector(camera.upDirection) +
-                              " is parallel to viewdir " + formatVector(camera.viewDirection) +
-                              "; the camera's roll would be undefined";
+        std::string message = "updir " + formatVector(camera.upDirection) + " is parallel to viewdir " +
+                              formatVector(camera.viewDirection) + "; the camera's roll would be undefined";
         if (!upGiven) message += " (give an updir)";
         reader.fail(upGiven ? upStart : (viewGiven ? viewStart : keyword), message);
     }
@@ -131,8 +129,7 @@ PointLightDescription readPointLightBlock(SceneReader& reader, const Token& keyw
             for (int c = 0; c < 3; ++c) {
                 if (light.color[c] < 0.0) {
                     reader.fail(start, keyToken.text + " must be >= 0 in each channel, found " +
-                                           formatNumber(light.color[c]) + " in the " +
-                                           kChannels[c] + " channel");
+                                           formatNumber(light.color[c]) + " in the " + kChannels[c] + " channel");
                 }
             }
         } else {
@@ -148,10 +145,10 @@ PointLightDescription readPointLightBlock(SceneReader& reader, const Token& keyw
     };
     reader.readBlock(keyword, "after 'point_light'", pointLightKeys(), readValue);
 
-    if (light.constantAttenuation == 0.0 && light.linearAttenuation == 0.0 &&
-        light.quadraticAttenuation == 0.0) {
-        reader.fail(keyword, "the attenuation coefficients of a point_light must not all be 0 "
-                             "(the irradiance would be infinite)");
+    if (light.constantAttenuation == 0.0 && light.linearAttenuation == 0.0 && light.quadraticAttenuation == 0.0) {
+        reader.fail(keyword,
+                    "the attenuation coefficients of a point_light must not all be 0 "
+                    "(the irradiance would be infinite)");
     }
     return light;
 }

@@ -14,7 +14,6 @@ PointLightDescription readPointLightBlock(SceneReader& reader, const Token& keyw
 
 // materialKey: the 'material' key just read, with its '='; the block follows. Only
 // squares may emit, so the shape kind is needed.
-MaterialDescription readMaterialBlock(SceneReader& reader, const Token& materialKey,
-                                      ShapeKind kind);
+MaterialDescription readMaterialBlock(SceneReader& reader, const Token& materialKey, ShapeKind kind);
 
 }  // namespace caustic

@@ -23,11 +23,11 @@ struct SourceLocation {
 // diffuse + reflective + transmissive <= 1 (the parser enforces it), so the Russian
 // roulette of the handout is a valid probability split.
 struct MaterialDescription {
-    glm::dvec3 diffuse{0.0};       // kd: Lambertian reflectance (BRDF kd / pi)
-    glm::dvec3 reflective{0.0};    // kr: perfect mirror
+    glm::dvec3 diffuse{0.0};  // kd: Lambertian reflectance (BRDF kd / pi)
+    glm::dvec3 reflective{0.0};  // kr: perfect mirror
     glm::dvec3 transmissive{0.0};  // kt: dielectric (Schlick Fresnel), index below
-    glm::dvec3 emissive{0.0};      // Le: emitted radiance [W / (m^2 sr)], squares only
-    double index = 1.0;            // index of refraction of the inside (outside is 1)
+    glm::dvec3 emissive{0.0};  // Le: emitted radiance [W / (m^2 sr)], squares only
+    double index = 1.0;  // index of refraction of the inside (outside is 1)
 };
 
 // The SBT camera. fov is the *vertical* field of view in degrees; aspectRatio is

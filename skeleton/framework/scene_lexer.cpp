@@ -11,12 +11,18 @@ namespace caustic {
 
 namespace {
 
-bool isDigit(char c) { return c >= '0' && c <= '9'; }
+bool isDigit(char c)
+{
+    return c >= '0' && c <= '9';
+}
 bool isIdentifierStart(char c)
 {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
 }
-bool isIdentifierChar(char c) { return isIdentifierStart(c) || isDigit(c); }
+bool isIdentifierChar(char c)
+{
+    return isIdentifierStart(c) || isDigit(c);
+}
 bool isSpace(char c)
 {
     return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
@@ -63,10 +69,7 @@ std::string describeToken(const Token& token)
     return quoted;
 }
 
-SceneLexer::SceneLexer(std::string_view text, std::string fileLabel)
-    : text_(text), file_(std::move(fileLabel))
-{
-}
+SceneLexer::SceneLexer(std::string_view text, std::string fileLabel) : text_(text), file_(std::move(fileLabel)) {}
 
 char SceneLexer::lookAhead(std::size_t n) const
 {
@@ -144,8 +147,8 @@ void SceneLexer::readHeader()
     const std::string magic = readWord();
     if (magic != "SBT-raytracer") {
         fail(line, column,
-             "expected the header 'SBT-raytracer 1.0' at the start of the file, found '" +
-                 printable(shorten(magic)) + "'");
+             "expected the header 'SBT-raytracer 1.0' at the start of the file, found '" + printable(shorten(magic)) +
+                 "'");
     }
     skipWhitespaceAndComments();
     line = line_;
@@ -155,9 +158,7 @@ void SceneLexer::readHeader()
     }
     const std::string version = readWord();
     if (version != "1.0") {
-        fail(line, column,
-             "expected version '1.0' after 'SBT-raytracer', found '" + printable(shorten(version)) +
-                 "'");
+        fail(line, column, "expected version '1.0' after 'SBT-raytracer', found '" + printable(shorten(version)) + "'");
     }
 }
 
@@ -187,8 +188,7 @@ Token SceneLexer::lexToken()
 
     const char c = current();
     const bool signedNumber =
-        (c == '-' || c == '+') &&
-        (isDigit(lookAhead(1)) || (lookAhead(1) == '.' && isDigit(lookAhead(2))));
+        (c == '-' || c == '+') && (isDigit(lookAhead(1)) || (lookAhead(1) == '.' && isDigit(lookAhead(2))));
     if (isDigit(c) || (c == '.' && isDigit(lookAhead(1))) || signedNumber) {
         return lexNumber(token.line, token.column);
     }
@@ -235,8 +235,7 @@ Token SceneLexer::lexNumber(int line, int column)
         while (isDigit(current())) advance();
     }
     if ((current() == 'e' || current() == 'E') &&
-        (isDigit(lookAhead(1)) ||
-         ((lookAhead(1) == '-' || lookAhead(1) == '+') && isDigit(lookAhead(2))))) {
+        (isDigit(lookAhead(1)) || ((lookAhead(1) == '-' || lookAhead(1) == '+') && isDigit(lookAhead(2))))) {
         advance();
         if (current() == '-' || current() == '+') advance();
         while (isDigit(current())) advance();
@@ -245,8 +244,7 @@ Token SceneLexer::lexNumber(int line, int column)
     if (isIdentifierChar(current()) || current() == '.') {
         while (isIdentifierChar(current()) || current() == '.') advance();
         fail(line, column,
-             "malformed number '" +
-                 printable(shorten(std::string(text_.substr(start, pos_ - start)))) + "'");
+             "malformed number '" + printable(shorten(std::string(text_.substr(start, pos_ - start)))) + "'");
     }
 
     Token token;
@@ -263,8 +261,7 @@ Token SceneLexer::lexNumber(int line, int column)
     const auto [end, error] = std::from_chars(first, last, value);
     if (error != std::errc() || end != last || !std::isfinite(value)) {
         fail(line, column,
-             "number '" + shorten(token.text) +
-                 "' is out of the range of a double (too large or too small)");
+             "number '" + shorten(token.text) + "' is out of the range of a double (too large or too small)");
     }
     token.number = negative ? -value : value;
     return token;

@@ -14,18 +14,18 @@ namespace caustic {
 
 enum class TokenKind {
     Identifier,  // [A-Za-z_][A-Za-z0-9_]*
-    Number,      // optional sign, digits, optional fraction and exponent; always finite
-    String,      // "..." on one line; never valid in the subset, kept for clear messages
-    Symbol,      // one punctuation character: { } ( ) ; = , or anything else unexpected
-    End,         // end of the text
+    Number,  // optional sign, digits, optional fraction and exponent; always finite
+    String,  // "..." on one line; never valid in the subset, kept for clear messages
+    Symbol,  // one punctuation character: { } ( ) ; = , or anything else unexpected
+    End,  // end of the text
 };
 
 struct Token {
     TokenKind kind = TokenKind::End;
-    std::string text;     // as written (strings keep their quotes)
+    std::string text;  // as written (strings keep their quotes)
     double number = 0.0;  // the value of a Number token
-    int line = 0;         // 1-based
-    int column = 0;       // 1-based, in bytes
+    int line = 0;  // 1-based
+    int column = 0;  // 1-based, in bytes
 };
 
 // How a token is named in error messages: 'camera', "abc", end of file.
@@ -39,7 +39,7 @@ public:
     void readHeader();
 
     const Token& peek();  // the next token, without consuming it
-    Token next();         // the next token, consumed
+    Token next();  // the next token, consumed
 
     SourceLocation locationOf(const Token& token) const;
     const std::string& fileLabel() const { return file_; }

@@ -26,8 +26,7 @@ constexpr int kMaxNesting = 256;  // deeper nesting is a mistake; also bounds th
 constexpr double kSingularTolerance = 1e-10;
 const std::string kSceneItemList =
     "a scene item (camera, point_light, sphere, square, translate, scale, rotate, transform)";
-const std::string kChildList =
-    "a shape (sphere, square) or a transform (translate, scale, rotate, transform)";
+const std::string kChildList = "a shape (sphere, square) or a transform (translate, scale, rotate, transform)";
 
 std::string formatLocation(const SourceLocation& where)
 {
@@ -68,10 +67,7 @@ bool invertible(const glm::dmat4& m)
 
 class Parser {
 public:
-    Parser(std::string_view text, const std::string& fileLabel) : reader_(text, fileLabel)
-    {
-        scene_.file = fileLabel;
-    }
+    Parser(std::string_view text, const std::string& fileLabel) : reader_(text, fileLabel) { scene_.file = fileLabel; }
 
     SceneDescription parse()
     {
@@ -89,8 +85,7 @@ private:
         if (!item) reader_.fail(word, rejectionMessage(sceneItemWords(), word.text));
         if (*item == "camera") {
             if (scene_.cameraGiven) {
-                reader_.fail(word, "a scene has at most one camera; the first is at " +
-                                       positionText(firstCamera_));
+                reader_.fail(word, "a scene has at most one camera; the first is at " + positionText(firstCamera_));
             }
             scene_.camera = readCameraBlock(reader_, word);
             scene_.cameraGiven = true;
@@ -121,8 +116,7 @@ private:
         const double factor = reader_.readNumber(what);
         if (factor == 0.0) reader_.fail(start, "scale factor 0 flattens the shape; not supported");
         if (factor < 0.0) {
-            reader_.fail(start, "negative scale factor " + formatNumber(factor) +
-                                    " mirrors the shape; not supported");
+            reader_.fail(start, "negative scale factor " + formatNumber(factor) + " mirrors the shape; not supported");
         }
         return factor;
     }
@@ -138,8 +132,7 @@ private:
     void parseTransform(const Token& keyword, const glm::dmat4& toWorld, int depth)
     {
         if (depth >= kMaxNesting) {
-            reader_.fail(keyword, "transforms are nested more than " + std::to_string(kMaxNesting) +
-                                      " deep");
+            reader_.fail(keyword, "transforms are nested more than " + std::to_string(kMaxNesting) + " deep");
         }
         reader_.expectSymbol('(', "after '" + keyword.text + "'");
         glm::dmat4 local(1.0);
@@ -180,8 +173,9 @@ private:
             reader_.fail(keyword, "the accumulated transform is singular: it flattens the shape");
         }
         if (!invertible(composed)) {
-            reader_.fail(keyword, "the accumulated transform cannot be inverted in double "
-                                  "precision (a scale is too small or too large)");
+            reader_.fail(keyword,
+                         "the accumulated transform cannot be inverted in double "
+                         "precision (a scale is too small or too large)");
         }
 
         const Token child = reader_.next();
@@ -194,11 +188,9 @@ private:
         parseNode(child, composed, depth + 1);
 
         const Token close = reader_.next();
-        const std::string expected =
-            "')' to close '" + keyword.text + "' opened at " + positionText(keyword);
+        const std::string expected = "')' to close '" + keyword.text + "' opened at " + positionText(keyword);
         if (isSymbol(close, ',')) {
-            reader_.fail(close, "expected " + expected +
-                                    ", found ','; a transform wraps exactly one child");
+            reader_.fail(close, "expected " + expected + ", found ','; a transform wraps exactly one child");
         }
         if (!isSymbol(close, ')')) reader_.failExpected(close, expected);
     }
@@ -214,20 +206,23 @@ private:
             reader_.expectSymbol(',', "after " + what);
         }
         if (rows[3] != std::array<double, 4>{0.0, 0.0, 0.0, 1.0}) {
-            reader_.fail(lastRowStart, "the last row of a 'transform' matrix must be (0, 0, 0, 1); "
-                                       "projective transforms are not supported");
+            reader_.fail(lastRowStart,
+                         "the last row of a 'transform' matrix must be (0, 0, 0, 1); "
+                         "projective transforms are not supported");
         }
         glm::dmat4 m(1.0);
         for (int r = 0; r < 4; ++r) {
             for (int c = 0; c < 4; ++c) m[c][r] = rows[r][c];  // glm: m[column][row]
         }
         if (nearlySingular(m)) {
-            reader_.fail(keyword, "the 'transform' matrix is singular (or nearly so): it "
-                                  "flattens the shape");
+            reader_.fail(keyword,
+                         "the 'transform' matrix is singular (or nearly so): it "
+                         "flattens the shape");
         }
         if (glm::determinant(glm::dmat3(m)) < 0.0) {
-            reader_.fail(keyword, "the 'transform' matrix has a negative determinant: it mirrors "
-                                  "the shape; not supported");
+            reader_.fail(keyword,
+                         "the 'transform' matrix has a negative determinant: it mirrors "
+                         "the shape; not supported");
         }
         return m;
     }
@@ -278,8 +273,7 @@ SceneDescription parseSceneFile(const std::filesystem::path& path)
     errno = 0;
     std::ifstream in(path, std::ios::binary);
     if (!in) {
-        throw cannotOpen(errno != 0 ? std::generic_category().message(errno)
-                                    : "it could not be opened for reading");
+        throw cannotOpen(errno != 0 ? std::generic_category().message(errno) : "it could not be opened for reading");
     }
     std::ostringstream contents;
     contents << in.rdbuf();

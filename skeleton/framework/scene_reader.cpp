@@ -41,7 +41,10 @@ std::string formatVector(const glm::dvec3& v)
     return text;
 }
 
-bool isZero(const glm::dvec3& v) { return v.x == 0.0 && v.y == 0.0 && v.z == 0.0; }
+bool isZero(const glm::dvec3& v)
+{
+    return v.x == 0.0 && v.y == 0.0 && v.z == 0.0;
+}
 
 // Divides by the largest component first so that squaring cannot overflow or underflow.
 glm::dvec3 safeNormalize(const glm::dvec3& v)
@@ -94,8 +97,7 @@ std::array<double, N> SceneReader::readTuple(const std::string& what, Token& sta
         values[i] = readNumber(component);
         if (i + 1 < N) expectSymbol(',', "after " + component);
     }
-    expectSymbol(')', "after the last component of " + what + " (it has exactly " +
-                          std::to_string(N) + ")");
+    expectSymbol(')', "after the last component of " + what + " (it has exactly " + std::to_string(N) + ")");
     return values;
 }
 
@@ -110,16 +112,15 @@ std::array<double, 4> SceneReader::readRow(const std::string& what, Token& start
     return readTuple<4>(what, start);
 }
 
-void SceneReader::readBlock(const Token& owner, const std::string& openContext,
-                            const Vocabulary& keys, const ValueHandler& handleValue)
+void SceneReader::readBlock(const Token& owner, const std::string& openContext, const Vocabulary& keys,
+                            const ValueHandler& handleValue)
 {
     expectSymbol('{', openContext);
     std::set<std::string> seen;
     for (;;) {
         const Token key = lexer_.next();
         if (isSymbol(key, '}')) return;
-        const std::string closing =
-            "'}' to close '" + owner.text + "' opened at " + positionText(owner);
+        const std::string closing = "'}' to close '" + owner.text + "' opened at " + positionText(owner);
         if (key.kind != TokenKind::Identifier) {
             failExpected(key, "a " + keys.what + " or " + closing);
         }

@@ -19,9 +19,9 @@
 namespace caustic {
 
 bool isSymbol(const Token& token, char symbol);
-bool isNonFiniteWord(const Token& token);      // nan, inf, infinity in any case
+bool isNonFiniteWord(const Token& token);  // nan, inf, infinity in any case
 std::string positionText(const Token& token);  // "line:col", for "opened at ..." notes
-std::string formatNumber(double value);        // enough digits to tell 1 from 1 + 1e-9
+std::string formatNumber(double value);  // enough digits to tell 1 from 1 + 1e-9
 std::string formatVector(const glm::dvec3& v);
 bool isZero(const glm::dvec3& v);
 glm::dvec3 safeNormalize(const glm::dvec3& v);  // v nonzero and finite; cannot overflow
@@ -32,9 +32,7 @@ public:
     // a ';' must follow it.
     using ValueHandler = std::function<bool(const std::string& key, const Token& keyToken)>;
 
-    SceneReader(std::string_view text, std::string fileLabel) : lexer_(text, std::move(fileLabel))
-    {
-    }
+    SceneReader(std::string_view text, std::string fileLabel) : lexer_(text, std::move(fileLabel)) {}
 
     void readHeader() { lexer_.readHeader(); }
     const Token& peek() { return lexer_.peek(); }

@@ -7,16 +7,14 @@ namespace caustic {
 
 namespace {
 
-const std::string kSubsetNote =
-    "not supported by caustic (the supported subset is in handouts/scene-format.md)";
+const std::string kSubsetNote = "not supported by caustic (the supported subset is in handouts/scene-format.md)";
 
 const std::vector<std::string> kTransforms = {"translate", "scale", "rotate", "transform"};
 const std::vector<std::string> kShapes = {"sphere", "square"};
 
 // Every SBT geometry and light caustic leaves out; named so the message can say so.
 const std::vector<std::string> kUnsupportedItems = {
-    "trimesh",           "polymesh",      "cone",       "cylinder",  "box",
-    "directional_light", "ambient_light", "spot_light", "area_light"};
+    "trimesh", "polymesh", "cone", "cylinder", "box", "directional_light", "ambient_light", "spot_light", "area_light"};
 
 std::vector<std::string> concat(std::vector<std::string> a, const std::vector<std::string>& b)
 {
@@ -66,8 +64,7 @@ const Vocabulary& sceneItemWords()
         concat(concat({"camera", "point_light"}, kShapes), kTransforms),
         {},
         kUnsupportedItems,
-        {{"material", "a top-level 'material' is " + kSubsetNote +
-                          "; put 'material = { ... };' inside the shape"}}};
+        {{"material", "a top-level 'material' is " + kSubsetNote + "; put 'material = { ... };' inside the shape"}}};
     return words;
 }
 
@@ -95,12 +92,12 @@ const Vocabulary& cameraKeys()
 
 const Vocabulary& pointLightKeys()
 {
-    static const Vocabulary words{"point_light key",
-                                  {"position", "color", "constant_attenuation_coeff",
-                                   "linear_attenuation_coeff", "quadratic_attenuation_coeff"},
-                                  {{"colour", "color"}},
-                                  {},
-                                  {}};
+    static const Vocabulary words{
+        "point_light key",
+        {"position", "color", "constant_attenuation_coeff", "linear_attenuation_coeff", "quadratic_attenuation_coeff"},
+        {{"colour", "color"}},
+        {},
+        {}};
     return words;
 }
 
@@ -168,16 +165,14 @@ std::string rejectionMessage(const Vocabulary& vocabulary, std::string_view word
     std::string quoted(1, '\'');  // not "'" + temporary: GCC 12 -O3 warns falsely (bug 105329)
     quoted += word.substr(0, 40);
     quoted += word.size() > 40 ? "...'" : "'";
-    if (std::find(vocabulary.unsupported.begin(), vocabulary.unsupported.end(), word) !=
-        vocabulary.unsupported.end()) {
+    if (std::find(vocabulary.unsupported.begin(), vocabulary.unsupported.end(), word) != vocabulary.unsupported.end()) {
         return vocabulary.what + " " + quoted + " is " + kSubsetNote;
     }
     const std::string suggestion = closestWord(vocabulary, word);
     if (!suggestion.empty()) {
         return "unknown " + vocabulary.what + " " + quoted + "; did you mean '" + suggestion + "'?";
     }
-    return "unknown " + vocabulary.what + " " + quoted + "; expected one of " +
-           joined(vocabulary.valid);
+    return "unknown " + vocabulary.what + " " + quoted + "; expected one of " + joined(vocabulary.valid);
 }
 
 }  // namespace caustic

@@ -15,15 +15,15 @@
 namespace caustic {
 
 struct Vocabulary {
-    std::string what;                                          // "material key", "scene item", ...
-    std::vector<std::string> valid;                            // canonical words
+    std::string what;  // "material key", "scene item", ...
+    std::vector<std::string> valid;  // canonical words
     std::vector<std::pair<std::string, std::string>> aliases;  // alias -> canonical word
-    std::vector<std::string> unsupported;                      // SBT words outside the subset
-    std::vector<std::pair<std::string, std::string>> hints;    // word -> whole error message
+    std::vector<std::string> unsupported;  // SBT words outside the subset
+    std::vector<std::pair<std::string, std::string>> hints;  // word -> whole error message
 };
 
 const Vocabulary& sceneItemWords();  // top level of the file
-const Vocabulary& childWords();      // inside a transform
+const Vocabulary& childWords();  // inside a transform
 const Vocabulary& cameraKeys();
 const Vocabulary& pointLightKeys();
 const Vocabulary& shapeKeys();  // inside sphere { } and square { }

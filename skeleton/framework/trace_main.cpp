@@ -8,11 +8,11 @@
 #include "scene.h"
 #include "scene_parser.h"
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <unistd.h>
 
 #ifndef CAUSTIC_SOLUTION_NAME
 #define CAUSTIC_SOLUTION_NAME "unknown"
@@ -45,8 +45,8 @@ std::filesystem::path writeResult(const std::filesystem::path& output, const Fil
         writeFilmExr(output, film, metadata);
         return output;
     } catch (const std::exception& error) {
-        const auto rescue = std::filesystem::temp_directory_path() /
-                            ("caustic-rescued-" + std::to_string(getpid()) + ".exr");
+        const auto rescue =
+            std::filesystem::temp_directory_path() / ("caustic-rescued-" + std::to_string(getpid()) + ".exr");
         std::cerr << "caustic: " << error.what() << "\n  the render is saved instead as " << rescue
                   << "\n  fix: choose a writable output path with -o\n";
         writeFilmExr(rescue, film, metadata);
@@ -109,7 +109,8 @@ int run(int argc, char** argv)
                   << " samples had NaN, infinite or negative radiance; they were left out of the image "
                      "(the count is in the EXR header as badSamples)\n";
     // Even with --quiet: a stub's black is not a result.
-    if (const std::string summary = notImplementedSummary(); !summary.empty()) std::cerr << "caustic: " << summary << '\n';
+    if (const std::string summary = notImplementedSummary(); !summary.empty())
+        std::cerr << "caustic: " << summary << '\n';
     if (!line->quiet) {
         std::printf("%s: %s, %dx%d, %s, %g spp in %.2f s (%.2f M samples/s, %.2f M rays/s)\n", programName.c_str(),
                     line->scenePath.c_str(), width, height, line->method.c_str(), metadata.numbers["spp"],

@@ -20,10 +20,22 @@ using Radiance = glm::dvec3;  // also used for other RGB radiometric quantities 
 inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kInvPi = 1.0 / kPi;
 
-inline double maxComponent(const Vec3& v) { return std::max(v.x, std::max(v.y, v.z)); }
-inline double minComponent(const Vec3& v) { return std::min(v.x, std::min(v.y, v.z)); }
-inline double averageComponent(const Vec3& v) { return (v.x + v.y + v.z) / 3.0; }
-inline bool isBlack(const Vec3& v) { return v.x == 0.0 && v.y == 0.0 && v.z == 0.0; }
+inline double maxComponent(const Vec3& v)
+{
+    return std::max(v.x, std::max(v.y, v.z));
+}
+inline double minComponent(const Vec3& v)
+{
+    return std::min(v.x, std::min(v.y, v.z));
+}
+inline double averageComponent(const Vec3& v)
+{
+    return (v.x + v.y + v.z) / 3.0;
+}
+inline bool isBlack(const Vec3& v)
+{
+    return v.x == 0.0 && v.y == 0.0 && v.z == 0.0;
+}
 
 // Mirror reflection of an incident direction (pointing *towards* the surface) about n.
 inline Vec3 reflectDirection(const Vec3& incident, const Vec3& normal)
@@ -46,10 +58,7 @@ struct OrthonormalBasis {
     }
 
     // Local coordinates (x along tangent, y along bitangent, z along the normal) to world.
-    Vec3 toWorld(const Vec3& local) const
-    {
-        return local.x * tangent + local.y * bitangent + local.z * normal;
-    }
+    Vec3 toWorld(const Vec3& local) const { return local.x * tangent + local.y * bitangent + local.z * normal; }
 };
 
 }  // namespace caustic

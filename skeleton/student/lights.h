@@ -80,7 +80,7 @@ public:
     Vec3 getDirection(const Vec3& P) const override;
     Radiance getAttenuation(const Vec3& P) const override;
 
-    const Parallelogram square;      // corner, edges, unit normal: see primitives.h
+    const Parallelogram square;  // corner, edges, unit normal: see primitives.h
     const Radiance emittedRadiance;  // Le [W / (m^2 sr)]
 };
 

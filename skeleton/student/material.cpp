@@ -48,8 +48,7 @@ Scatter Material::scatter(const Ray& ray, const Hit& hit) const
     return Scatter{};  // absorbed: the path ends here
 }
 
-Radiance Material::shade(const RayTracer& tracer, const Ray& ray, const Hit& hit,
-                         const PathState& path) const
+Radiance Material::shade(const RayTracer& tracer, const Ray& ray, const Hit& hit, const PathState& path) const
 {
     Radiance radiance(0.0);
     // Emission is counted only when no direct-lighting estimate already covered it.

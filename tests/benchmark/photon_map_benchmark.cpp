@@ -29,7 +29,8 @@ using Entry = std::pair<Point, std::uint32_t>;
 
 int main(int argc, char** argv)
 {
-    const std::string scenePath = argc > 1 ? argv[1] : CAUSTIC_SOURCE_DIR "/assignments/monte-carlo/scenes/cornell-spheres.ray";
+    const std::string scenePath =
+        argc > 1 ? argv[1] : CAUSTIC_SOURCE_DIR "/assignments/monte-carlo/scenes/cornell-spheres.ray";
     const auto scene = Scene::build(parseSceneFile(scenePath));
     constexpr long long kEmitted = 200000;
     constexpr int kLookups = 200000, k = 50;
@@ -78,7 +79,8 @@ int main(int argc, char** argv)
     const double rtreeLookups = secondsSince(start);
 
     std::printf("map of %zu photons, k = %d, %d lookups (1 thread):\n", map.size(), k, kLookups);
-    std::printf("  nanoflann kd-tree     build %.3f s, %.2f M lookups/s\n", nanoflannBuild, kLookups / nanoflannLookups * 1e-6);
+    std::printf("  nanoflann kd-tree     build %.3f s, %.2f M lookups/s\n", nanoflannBuild,
+                kLookups / nanoflannLookups * 1e-6);
     std::printf("  Boost.Geometry rtree  build %.3f s, %.2f M lookups/s\n", rtreeBuild, kLookups / rtreeLookups * 1e-6);
     std::printf("  lookups: nanoflann is %.2fx the speed of the R-tree; build %.2fx\n", rtreeLookups / nanoflannLookups,
                 rtreeBuild / nanoflannBuild);

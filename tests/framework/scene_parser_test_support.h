@@ -30,17 +30,15 @@ inline glm::dvec3 applyToNormal(const glm::dmat4& m, const glm::dvec3& n)
     return glm::normalize(glm::transpose(glm::inverse(glm::dmat3(m))) * n);
 }
 
-inline void checkClose(const glm::dvec3& actual, const glm::dvec3& expected,
-                       double tolerance = 1e-12)
+inline void checkClose(const glm::dvec3& actual, const glm::dvec3& expected, double tolerance = 1e-12)
 {
-    INFO("actual (" << actual.x << ", " << actual.y << ", " << actual.z << "), expected ("
-                    << expected.x << ", " << expected.y << ", " << expected.z << ")");
+    INFO("actual (" << actual.x << ", " << actual.y << ", " << actual.z << "), expected (" << expected.x << ", "
+                    << expected.y << ", " << expected.z << ")");
     CHECK(glm::length(actual - expected) <= tolerance);
 }
 
 // Parses full text (header included) that must fail at line:column with `phrase` in the message.
-inline void requireErrorInText(const std::string& text, int line, int column,
-                               const std::string& phrase)
+inline void requireErrorInText(const std::string& text, int line, int column, const std::string& phrase)
 {
     bool threw = false;
     try {
@@ -52,8 +50,8 @@ inline void requireErrorInText(const std::string& text, int line, int column,
         CHECK(error.where().file == kLabel);
         CHECK(error.where().line == line);
         CHECK(error.where().column == column);
-        CHECK_THAT(message, Catch::StartsWith(kLabel + ":" + std::to_string(line) + ":" +
-                                              std::to_string(column) + ": "));
+        CHECK_THAT(message,
+                   Catch::StartsWith(kLabel + ":" + std::to_string(line) + ":" + std::to_string(column) + ": "));
         CHECK_THAT(message, Catch::Contains(phrase));
     }
     INFO("expected an error containing: " << phrase);

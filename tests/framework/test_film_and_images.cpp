@@ -51,8 +51,8 @@ TEST_CASE("images: an EXR round-trips channels and header", "[unit][film]")
     CHECK(image.channel("variance.R", "f")[0] == Approx(1.0 / 3.0));
     CHECK(image.metadata.text.at("scene") == "test.ray");
     CHECK(image.metadata.numbers.at("spp") == 3.0);
-    CHECK_THROWS_WITH(image.channel("variance.A", "roundtrip.exr"), Catch::Contains("roundtrip.exr") &&
-                                                                        Catch::Contains("variance.A"));
+    CHECK_THROWS_WITH(image.channel("variance.A", "roundtrip.exr"),
+                      Catch::Contains("roundtrip.exr") && Catch::Contains("variance.A"));
 }
 
 TEST_CASE("images: a file that is not an EXR is named in the error", "[unit][film]")

@@ -46,7 +46,8 @@ TEST_CASE("photon map: k nearest within a radius equal brute force", "[unit][pho
             std::vector<std::size_t> expected;
             for (const auto& [d2, i] : all)
                 if (d2 <= maxRadius * maxRadius && int(expected.size()) < k) expected.push_back(i);
-            const double expectedRadius2 = int(expected.size()) == k ? all[std::size_t(k - 1)].first : maxRadius * maxRadius;
+            const double expectedRadius2 =
+                int(expected.size()) == k ? all[std::size_t(k - 1)].first : maxRadius * maxRadius;
 
             const NearbyPhotons found = map.nearest(point, k, maxRadius);
             REQUIRE(found.photons.size() == expected.size());

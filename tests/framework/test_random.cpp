@@ -22,7 +22,8 @@ TEST_CASE("random: the same key gives the same stream / others differ", "[unit][
           makeStream(1, StreamDomain::CameraSample, 0, 0).nextUint32());
 }
 
-TEST_CASE("random: nextDouble lies in the half-open unit interval and is uniform (chi-square at alpha 0.001)", "[unit][random]")
+TEST_CASE("random: nextDouble lies in the half-open unit interval and is uniform (chi-square at alpha 0.001)",
+          "[unit][random]")
 {
     constexpr int kCells = 100, kDraws = 200000;
     std::vector<double> observed(kCells, 0.0), expected(kCells, double(kDraws) / kCells);

@@ -17,8 +17,7 @@ TEST_CASE("parser accepts a minimal scene", "[unit][parser]")
     CHECK(empty.shapes.empty());
     CHECK(empty.pointLights.empty());
 
-    const SceneDescription scene =
-        parse("sphere { material = { diffuse = (0.5, 0.25, 0.125); }; }\n");
+    const SceneDescription scene = parse("sphere { material = { diffuse = (0.5, 0.25, 0.125); }; }\n");
     REQUIRE(scene.shapes.size() == 1);
     const ShapeDescription& sphere = scene.shapes[0];
     CHECK(sphere.kind == ShapeKind::Sphere);
@@ -64,9 +63,10 @@ TEST_CASE("parser composes transforms outside-in", "[unit][parser]")
 
 TEST_CASE("parser takes rotate angles in radians about a normalised axis", "[unit][parser]")
 {
-    const SceneDescription scene = parse("rotate(0, 0, 5, 1.5707963267948966, sphere {})\n"
-                                         "rotate(1, 0, 0, 3.141592653589793, sphere {})\n"
-                                         "rotate(1, 0, 0, 1.5707963267948966, square {})");
+    const SceneDescription scene = parse(
+        "rotate(0, 0, 5, 1.5707963267948966, sphere {})\n"
+        "rotate(1, 0, 0, 3.141592653589793, sphere {})\n"
+        "rotate(1, 0, 0, 1.5707963267948966, square {})");
     REQUIRE(scene.shapes.size() == 3);
     checkClose(applyToPoint(scene.shapes[0].objectToWorld, {1, 0, 0}), {0, 1, 0});
     checkClose(applyToPoint(scene.shapes[1].objectToWorld, {0, 1, 0}), {0, -1, 0});
@@ -90,18 +90,18 @@ TEST_CASE("parser reads transform tuples as matrix rows", "[unit][parser]")
     const glm::dmat4& m = scene.shapes[0].objectToWorld;
     checkClose(applyToPoint(m, {0, 0, 0}), {5, 6, 7});  // translation is the 4th column
     checkClose(applyToPoint(m, {1, 0, 0}), {5, 7, 7});  // column 1 of the linear part is (0, 1, 0)
-    CHECK(m[3][0] == 5.0);                              // glm: m[column][row]
+    CHECK(m[3][0] == 5.0);  // glm: m[column][row]
     CHECK(m[0][1] == 1.0);
 }
 
 TEST_CASE("parser skips line and block comments", "[unit][parser]")
 {
-    const SceneDescription scene =
-        parseSceneText("// leading comment\nSBT-raytracer 1.0 /* after the header */\n"
-                       "/* a block\n   over lines */ sphere // trailing\n"
-                       "{ material = { /* inline */ diffuse = (0.1, /**/0.2, 0.3); }; }\n"
-                       "// comment at the end without newline",
-                       kLabel);
+    const SceneDescription scene = parseSceneText(
+        "// leading comment\nSBT-raytracer 1.0 /* after the header */\n"
+        "/* a block\n   over lines */ sphere // trailing\n"
+        "{ material = { /* inline */ diffuse = (0.1, /**/0.2, 0.3); }; }\n"
+        "// comment at the end without newline",
+        kLabel);
     REQUIRE(scene.shapes.size() == 1);
     CHECK(scene.shapes[0].material.diffuse == glm::dvec3(0.1, 0.2, 0.3));
     CHECK(scene.shapes[0].where.line == 4);
@@ -110,16 +110,14 @@ TEST_CASE("parser skips line and block comments", "[unit][parser]")
 
 TEST_CASE("parser reads signed numbers with exponents", "[unit][parser]")
 {
-    const SceneDescription scene =
-        parse("translate(+1, -2.5e-1, .5, translate(1E2, -.25, 3., sphere {}))");
+    const SceneDescription scene = parse("translate(+1, -2.5e-1, .5, translate(1E2, -.25, 3., sphere {}))");
     REQUIRE(scene.shapes.size() == 1);
     checkClose(applyToPoint(scene.shapes[0].objectToWorld, {0, 0, 0}), {101, -0.5, 3.5});
 }
 
 TEST_CASE("parser accepts colour as an alias of color", "[unit][parser]")
 {
-    const SceneDescription scene =
-        parse("point_light { position = (1, 2, 3); colour = (4, 5, 6); }");
+    const SceneDescription scene = parse("point_light { position = (1, 2, 3); colour = (4, 5, 6); }");
     REQUIRE(scene.pointLights.size() == 1);
     CHECK(scene.pointLights[0].position == glm::dvec3(1, 2, 3));
     CHECK(scene.pointLights[0].color == glm::dvec3(4, 5, 6));
@@ -127,10 +125,10 @@ TEST_CASE("parser accepts colour as an alias of color", "[unit][parser]")
 
 TEST_CASE("parser defaults point light attenuation to the inverse-square law", "[unit][parser]")
 {
-    const SceneDescription scene =
-        parse("point_light { position = (0, 1, 0); color = (1, 1, 1); }\n"
-              "point_light { constant_attenuation_coeff = 1; linear_attenuation_coeff = 0.5;\n"
-              "              quadratic_attenuation_coeff = 0; }");
+    const SceneDescription scene = parse(
+        "point_light { position = (0, 1, 0); color = (1, 1, 1); }\n"
+        "point_light { constant_attenuation_coeff = 1; linear_attenuation_coeff = 0.5;\n"
+        "              quadratic_attenuation_coeff = 0; }");
     REQUIRE(scene.pointLights.size() == 2);
     const PointLightDescription& plain = scene.pointLights[0];
     CHECK(plain.constantAttenuation == 0.0);
@@ -146,8 +144,9 @@ TEST_CASE("parser defaults point light attenuation to the inverse-square law", "
 
 TEST_CASE("parser reads the camera", "[unit][parser]")
 {
-    const SceneDescription scene = parse("camera { position = (1, 2, 3); viewdir = (0, 0, -2); "
-                                         "updir = (0, 3, 0); fov = 45; aspectratio = 1.5; };");
+    const SceneDescription scene = parse(
+        "camera { position = (1, 2, 3); viewdir = (0, 0, -2); "
+        "updir = (0, 3, 0); fov = 45; aspectratio = 1.5; };");
     REQUIRE(scene.cameraGiven);
     CHECK(scene.camera.position == glm::dvec3(1, 2, 3));
     CHECK(scene.camera.viewDirection == glm::dvec3(0, 0, -2));  // stored as written
@@ -165,11 +164,11 @@ TEST_CASE("parser accepts boundary material values", "[unit][parser]")
 {
     // kd + kr + kt = 1 exactly, transmissive with index 1, a black emissive on a sphere,
     // and the optional ';' after a material block left out.
-    const SceneDescription scene =
-        parse("sphere { material = { diffuse = (0.2, 0.5, 0.7); reflective = (0.3, 0.25, 0.2);\n"
-              "                      transmissive = (0.5, 0.25, 0.1); index = 1; emissive = (0, 0, "
-              "0); } }\n"
-              "square { material = { emissive = (1e3, 0, 2); } };");
+    const SceneDescription scene = parse(
+        "sphere { material = { diffuse = (0.2, 0.5, 0.7); reflective = (0.3, 0.25, 0.2);\n"
+        "                      transmissive = (0.5, 0.25, 0.1); index = 1; emissive = (0, 0, "
+        "0); } }\n"
+        "square { material = { emissive = (1e3, 0, 2); } };");
     REQUIRE(scene.shapes.size() == 2);
     CHECK(scene.shapes[0].material.index == 1.0);
     CHECK(scene.shapes[1].material.emissive == glm::dvec3(1000, 0, 2));
@@ -181,9 +180,7 @@ TEST_CASE("parseSceneFile reports a file it cannot open", "[unit][parser]")
         parseSceneFile("/nonexistent/caustic/no-such-scene.ray");
         FAIL("expected SceneParseError");
     } catch (const SceneParseError& error) {
-        CHECK_THAT(
-            error.what(),
-            Catch::StartsWith("/nonexistent/caustic/no-such-scene.ray: cannot open scene file: "));
+        CHECK_THAT(error.what(), Catch::StartsWith("/nonexistent/caustic/no-such-scene.ray: cannot open scene file: "));
         CHECK(error.where().line == 0);
     }
 }
@@ -191,8 +188,7 @@ TEST_CASE("parseSceneFile reports a file it cannot open", "[unit][parser]")
 #ifdef CAUSTIC_SOURCE_DIR
 TEST_CASE("parser reads the shipped cornell-spheres scene", "[unit][parser]")
 {
-    const std::string path =
-        std::string(CAUSTIC_SOURCE_DIR) + "/assignments/monte-carlo/scenes/cornell-spheres.ray";
+    const std::string path = std::string(CAUSTIC_SOURCE_DIR) + "/assignments/monte-carlo/scenes/cornell-spheres.ray";
     const SceneDescription scene = parseSceneFile(path);
     CHECK(scene.file == path);
 
@@ -249,8 +245,7 @@ TEST_CASE("parser reads the shipped cornell-spheres scene", "[unit][parser]")
     const ShapeDescription& mirror = scene.shapes[6];
     CHECK(mirror.kind == ShapeKind::Sphere);
     checkClose(applyToPoint(mirror.objectToWorld, {0, 0, 0}), {-0.45, 0.35, -0.35});
-    checkClose(applyToPoint(mirror.objectToWorld, {0, -1, 0}),
-               {-0.45, 0.0, -0.35});  // rests on the floor
+    checkClose(applyToPoint(mirror.objectToWorld, {0, -1, 0}), {-0.45, 0.0, -0.35});  // rests on the floor
     CHECK(glm::length(glm::dvec3(mirror.objectToWorld * glm::dvec4(1, 0, 0, 0))) == Approx(0.35));
     CHECK(mirror.material.reflective == glm::dvec3(1.0));
     CHECK(mirror.material.diffuse == glm::dvec3(0.0));
@@ -259,8 +254,7 @@ TEST_CASE("parser reads the shipped cornell-spheres scene", "[unit][parser]")
     const ShapeDescription& glass = scene.shapes[7];
     CHECK(glass.kind == ShapeKind::Sphere);
     checkClose(applyToPoint(glass.objectToWorld, {0, 0, 0}), {0.45, 0.35, 0.35});
-    for (const glm::dvec4 axis :
-         {glm::dvec4(1, 0, 0, 0), glm::dvec4(0, 1, 0, 0), glm::dvec4(0, 0, 1, 0)}) {
+    for (const glm::dvec4 axis : {glm::dvec4(1, 0, 0, 0), glm::dvec4(0, 1, 0, 0), glm::dvec4(0, 0, 1, 0)}) {
         CHECK(glm::length(glm::dvec3(glass.objectToWorld * axis)) == Approx(0.35));
     }
     CHECK(glass.material.transmissive == glm::dvec3(1.0));

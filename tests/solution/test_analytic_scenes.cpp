@@ -23,16 +23,13 @@ std::string furnaceScene(double emitted, double albedo, const std::string& insid
                                  std::to_string(emitted) + ", " + std::to_string(emitted) + "); diffuse = (" +
                                  std::to_string(albedo) + ", " + std::to_string(albedo) + ", " +
                                  std::to_string(albedo) + "); };";
-    auto face = [&](const std::string& placement) {
-        return placement + "scale(2, square { " + material + " }))) \n";
-    };
+    auto face = [&](const std::string& placement) { return placement + "scale(2, square { " + material + " }))) \n"; };
     const std::string halfPi = "1.5707963267948966", pi = "3.141592653589793";
     return "SBT-raytracer 1.0\n"
            "camera { position = (0, 0, 0.5); viewdir = (0, 0, -1); updir = (0, 1, 0); fov = 90; }\n" +
            face("translate(0, -1, 0, rotate(1, 0, 0, -" + halfPi + ", ") +
            face("translate(0, 1, 0, rotate(1, 0, 0, " + halfPi + ", ") +
-           face("translate(0, 0, -1, rotate(0, 1, 0, 0, ") +
-           face("translate(0, 0, 1, rotate(0, 1, 0, " + pi + ", ") +
+           face("translate(0, 0, -1, rotate(0, 1, 0, 0, ") + face("translate(0, 0, 1, rotate(0, 1, 0, " + pi + ", ") +
            face("translate(-1, 0, 0, rotate(0, 1, 0, " + halfPi + ", ") +
            face("translate(1, 0, 0, rotate(0, 1, 0, -" + halfPi + ", ") + inside;
 }

@@ -30,8 +30,8 @@ TEST_CASE("A1.4 refraction obeys Snell's law and stays in the plane of incidence
         const auto refracted = refractDirection(incident, normal, 1.0 / 1.5);
         REQUIRE(refracted);
         CHECK(glm::length(*refracted) == Approx(1.0));
-        CHECK(refracted->y < 0.0);                                  // it goes through
-        CHECK(refracted->z == Approx(0.0).margin(1e-12));          // in the plane
+        CHECK(refracted->y < 0.0);  // it goes through
+        CHECK(refracted->z == Approx(0.0).margin(1e-12));  // in the plane
         CHECK(std::abs(refracted->x) * 1.5 == Approx(std::sin(theta)).margin(1e-12));  // n1 sin1 = n2 sin2
     }
 }

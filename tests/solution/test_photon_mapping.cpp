@@ -60,11 +60,13 @@ TEST_CASE("A2.1 area-light photons: flux pi Le A and cosine-distributed directio
         const Vec3 local = photon.ray.origin - light.square.corner;
         const double u = glm::dot(local, light.square.edgeU) / glm::dot(light.square.edgeU, light.square.edgeU);
         const double v = glm::dot(local, light.square.edgeV) / glm::dot(light.square.edgeV, light.square.edgeV);
-        pointCells[std::clamp(int(u * kCells), 0, kCells - 1) * kCells + std::clamp(int(v * kCells), 0, kCells - 1)] += 1;
+        pointCells[std::clamp(int(u * kCells), 0, kCells - 1) * kCells + std::clamp(int(v * kCells), 0, kCells - 1)] +=
+            1;
     });
     const double level = testing::sidakLevel(0.01, 2);
     CHECK(testing::chiSquarePValue(cosineCells, std::vector<double>(kCells, kSamples / double(kCells))) > level);
-    CHECK(testing::chiSquarePValue(pointCells, std::vector<double>(kCells * kCells, kSamples / double(kCells * kCells))) > level);
+    CHECK(testing::chiSquarePValue(pointCells,
+                                   std::vector<double>(kCells * kCells, kSamples / double(kCells * kCells))) > level);
 }
 
 TEST_CASE("A2.1 point-light photons: flux 4 pi I and uniform directions", "[statistical][A2.1]")
@@ -160,9 +162,11 @@ TEST_CASE("A2.4 photon density under a square light matches the closed-form irra
     const double level = testing::sidakLevel(0.01, int(points.size()));
     for (std::size_t i = 0; i < points.size(); ++i) {
         const Vec3& P = points[i];
-        const double irradiance = 3.0 * testing::rectangleIrradiance(-0.25 - P.x, 0.25 - P.x, -0.25 - P.z, 0.25 - P.z, 1.0);
+        const double irradiance =
+            3.0 * testing::rectangleIrradiance(-0.25 - P.x, 0.25 - P.x, -0.25 - P.z, 0.25 - P.z, 1.0);
         const double expected = 0.5 * kInvPi * irradiance;
-        INFO("point " << i << ": " << passes[i].mean << " +- " << passes[i].standardError() << ", expected " << expected);
+        INFO("point " << i << ": " << passes[i].mean << " +- " << passes[i].standardError() << ", expected "
+                      << expected);
         CHECK(testing::tTestPValue(passes[i], expected) > level);
     }
 }
@@ -186,8 +190,8 @@ TEST_CASE("A2.4 photon density under a point light matches I cos / d^2 (t-test o
     const double level = testing::sidakLevel(0.01, int(distances.size()));
     for (std::size_t i = 0; i < distances.size(); ++i) {
         const double expected = 0.5 * kInvPi * testing::pointLightIrradiance(2.0, 1.0, distances[i]);
-        INFO("distance " << distances[i] << ": " << passes[i].mean << " +- " << passes[i].standardError() << ", expected "
-                         << expected);
+        INFO("distance " << distances[i] << ": " << passes[i].mean << " +- " << passes[i].standardError()
+                         << ", expected " << expected);
         CHECK(testing::tTestPValue(passes[i], expected) > level);
     }
 }

@@ -12,8 +12,8 @@ using namespace caustic;
 TEST_CASE("A1.1 cosine-weighted hemisphere sampling matches cos(theta)/pi (chi-square)", "[statistical][A1.1]")
 {
     // Under the density cos/pi, (cos^2 theta, phi) is uniform on [0,1] x [0, 2pi): equal cells.
-    const std::vector<Vec3> normals = {Vec3(0, 0, 1), Vec3(0, 0, -1), Vec3(0, 1, 0),
-                                       glm::normalize(Vec3(1, -2, 0.5)), glm::normalize(Vec3(-0.3, 0.1, -0.9))};
+    const std::vector<Vec3> normals = {Vec3(0, 0, 1), Vec3(0, 0, -1), Vec3(0, 1, 0), glm::normalize(Vec3(1, -2, 0.5)),
+                                       glm::normalize(Vec3(-0.3, 0.1, -0.9))};
     const double level = testing::sidakLevel(0.01, int(normals.size()));
     constexpr int kThetaCells = 10, kPhiCells = 20, kSamples = 100000;
     for (const Vec3& normal : normals) {
@@ -54,7 +54,8 @@ translate(0.3, 2, -0.1, rotate(1, 0, 0, 1.5707963267948966, scale(0.5, 1.5, 1,
     const Parallelogram& square = light.square;
     const Vec3 crossUV = glm::cross(square.edgeU, square.edgeV);
     for (const Vec3& P : points) {
-        std::vector<double> observed(kCells * kCells, 0.0), expected(observed.size(), double(kSamples) / observed.size());
+        std::vector<double> observed(kCells * kCells, 0.0),
+            expected(observed.size(), double(kSamples) / observed.size());
         int offSquare = 0;
         testing::forEachSample(testing::testSeed(), kSamples, [&](long long) {
             const LightInformation info = light.getAllLightInformation(P);

@@ -13,7 +13,10 @@
 namespace caustic::testing {
 
 // The per-test level that keeps a family of `tests` at family-wise false-failure `alpha`.
-inline double sidakLevel(double alpha, int tests) { return 1.0 - std::pow(1.0 - alpha, 1.0 / tests); }
+inline double sidakLevel(double alpha, int tests)
+{
+    return 1.0 - std::pow(1.0 - alpha, 1.0 / tests);
+}
 
 // Running mean and variance (Welford), for estimators tested against an analytic value.
 struct RunningStatistics {

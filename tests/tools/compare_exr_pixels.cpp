@@ -13,13 +13,15 @@ using namespace caustic;
 
 namespace {
 
-bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool sameBits(float a, float b)
+{
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 int compare(const ChannelImage& a, const ChannelImage& b, const char* nameA, const char* nameB)
 {
     if (a.width != b.width || a.height != b.height) {
-        std::printf("different sizes: %s is %dx%d, %s is %dx%d\n", nameA, a.width, a.height, nameB, b.width,
-                    b.height);
+        std::printf("different sizes: %s is %dx%d, %s is %dx%d\n", nameA, a.width, a.height, nameB, b.width, b.height);
         return 1;
     }
     long long differences = 0;
