@@ -80,6 +80,9 @@ private:
     void parseItem()
     {
         const Token word = reader_.next();
+        // A stray ')' at the top level is the commonest slip in nested transforms.
+        if (word.kind == TokenKind::Symbol && word.text == ")")
+            reader_.fail(word, "unexpected ')': this line closes more parentheses than were opened; remove one");
         if (word.kind != TokenKind::Identifier) reader_.failExpected(word, kSceneItemList);
         const auto item = canonicalWord(sceneItemWords(), word.text);
         if (!item) reader_.fail(word, rejectionMessage(sceneItemWords(), word.text));
