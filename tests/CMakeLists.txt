@@ -117,3 +117,13 @@ if(CLANG_FORMAT)
     WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
   set_tests_properties("style: every C++ file is formatted by the checked-in .clang-format" PROPERTIES LABELS unit)
 endif()
+
+# ---- Fairness to both fixes of A1.2 -------------------------------------------------------
+# An alternative correct solution that keeps the original two-call Light interface (fix (a),
+# thread_local light point) must pass the same statistical and determinism tests.
+caustic_add_solution(NAME two-call-lights DIR "${CMAKE_CURRENT_SOURCE_DIR}/alternatives/two-call-lights"
+                     EXECUTABLE trace-two-call-lights FALLBACK "${PROJECT_SOURCE_DIR}/reference")
+caustic_add_test_program(alternative-two-call-lights SOLUTION two-call-lights LABELS statistical SOURCES
+  solution/test_sampling.cpp
+  solution/test_analytic_scenes.cpp
+  solution/test_determinism.cpp)

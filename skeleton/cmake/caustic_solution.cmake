@@ -1,8 +1,9 @@
-# caustic_add_solution(NAME <name> DIR <dir> EXECUTABLE <program>)
+# caustic_add_solution(NAME <name> DIR <dir> EXECUTABLE <program> [FALLBACK <dir>])
 #
 # A solution is the framework plus one set of student files (skeleton/student-files.txt).
 # Files present in DIR are compiled in place, so compiler messages point at the files the
-# student edits; files missing from DIR are taken from skeleton/student/ (copied into the
+# student edits; files missing from DIR are taken from FALLBACK, skeleton/student/ unless
+# given (an alternative solution of one task falls back on reference/) (copied into the
 # build tree, so that their #include "..." finds DIR's headers first). Creates
 #   <name>-objects : an object library (student files + the framework files that call them)
 #   <program>      : the trace program, in build/bin/
@@ -22,7 +23,10 @@ function(caustic_read_student_files out_var)
 endfunction()
 
 function(caustic_add_solution)
-  cmake_parse_arguments(ARG "" "NAME;DIR;EXECUTABLE" "" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;DIR;EXECUTABLE;FALLBACK" "" ${ARGN})
+  if(NOT ARG_FALLBACK)
+    set(ARG_FALLBACK "${CAUSTIC_SKELETON_DIR}/student")
+  endif()
   if(NOT ARG_NAME OR NOT ARG_DIR OR NOT ARG_EXECUTABLE)
     message(FATAL_ERROR "caustic_add_solution needs NAME, DIR and EXECUTABLE")
   endif()
@@ -41,7 +45,7 @@ function(caustic_add_solution)
       set(path "${dir}/${file}")
       set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${path}")
     else()
-      configure_file("${CAUSTIC_SKELETON_DIR}/student/${file}" "${fill_in}/${file}" COPYONLY)
+      configure_file("${ARG_FALLBACK}/${file}" "${fill_in}/${file}" COPYONLY)
       set(path "${fill_in}/${file}")
       list(APPEND taken_from_skeleton "${file}")
     endif()

@@ -2,6 +2,7 @@
 // Each statistical check is a t-test at family-wise false-failure rate 1% per test case
 // (Sidak over channels and points); exact checks have no randomness to hide behind.
 #include "../support/analytic.h"
+#include "../support/light_sample.h"
 #include "../support/scene_fixture.h"
 #include "../support/statistics.h"
 #include "lights.h"
@@ -140,7 +141,7 @@ translate(0, 1, 0, rotate(1, 0, 0, 1.5707963267948966, scale(0.5,
         const double expected = 3.0 * testing::rectangleIrradiance(-0.25 - P.x, 0.25 - P.x, -0.25 - P.z, 0.25 - P.z, h);
         testing::RunningStatistics irradiance;
         testing::forEachSample(testing::testSeed(), 20000, [&](long long) {
-            const LightInformation info = light.getAllLightInformation(P);
+            const testing::LightSample info = testing::sampleLight(light, P);
             irradiance.add(info.attenuation.x * std::max(0.0, info.direction.y));
         });
         INFO("P = (" << P.x << ", " << P.y << ", " << P.z << "): estimate " << irradiance.mean << " +- "
@@ -158,9 +159,9 @@ translate(0, 0.5, 0, scale(0.1, sphere { material = { diffuse = (0.5, 0.5, 0.5);
 )");
     const Light& light = *scene->lights().at(0);
     testing::forEachSample(testing::testSeed(), 1000, [&](long long) {
-        REQUIRE(isBlack(light.getAllLightInformation(Vec3(0.1, 2.0, 0.0)).attenuation));  // above: back face
+        REQUIRE(isBlack(testing::sampleLight(light, Vec3(0.1, 2.0, 0.0)).attenuation));  // above: back face
         // Straight below the occluder, the light subtends less than the sphere's shadow cone.
-        REQUIRE(isBlack(light.getAllLightInformation(Vec3(0.0, 0.3, 0.0)).attenuation));
+        REQUIRE(isBlack(testing::sampleLight(light, Vec3(0.0, 0.3, 0.0)).attenuation));
     });
 }
 
@@ -171,7 +172,7 @@ point_light { position = (0, 2, 0); color = (4, 8, 12); }
 )");
     const Light& light = *scene->lights().at(0);
     testing::forEachSample(1, 1, [&](long long) {
-        const LightInformation info = light.getAllLightInformation(Vec3(0, 0, 0));
+        const testing::LightSample info = testing::sampleLight(light, Vec3(0, 0, 0));
         CHECK(glm::length(info.direction - Vec3(0, 1, 0)) < 1e-12);
         CHECK(info.attenuation.x == Approx(1.0));
         CHECK(info.attenuation.z == Approx(3.0));

@@ -1,5 +1,6 @@
 // A1.1 and A1.2: the samplers draw from the densities they claim (chi-square tests, at a
 // family-wise false-failure rate of 1% per test case, Sidak-corrected over its members).
+#include "../support/light_sample.h"
 #include "../support/scene_fixture.h"
 #include "../support/statistics.h"
 #include "lights.h"
@@ -58,7 +59,7 @@ translate(0.3, 2, -0.1, rotate(1, 0, 0, 1.5707963267948966, scale(0.5, 1.5, 1,
             expected(observed.size(), double(kSamples) / observed.size());
         int offSquare = 0;
         testing::forEachSample(testing::testSeed(), kSamples, [&](long long) {
-            const LightInformation info = light.getAllLightInformation(P);
+            const testing::LightSample info = testing::sampleAreaLight(light, P);
             const Vec3 local = P + info.distance * info.direction - square.corner;
             const double u = glm::dot(glm::cross(local, square.edgeV), crossUV) / glm::dot(crossUV, crossUV);
             const double v = glm::dot(glm::cross(square.edgeU, local), crossUV) / glm::dot(crossUV, crossUV);
