@@ -8,6 +8,7 @@
 #   benchmark    opt-in: speed and error (not run by default)
 find_package(Catch2 2 REQUIRED)
 find_package(Boost 1.81 REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 include(Catch)
 
 add_library(caustic_test_main OBJECT support/catch_main.cpp)
@@ -76,7 +77,7 @@ endif()
 
 # ---- Opt-in: benchmarks (tests/benchmark/README.md) --------------------------------------
 # cmake --build --preset default --target benchmark-path   (or benchmark-photon)
-find_package(Python3 COMPONENTS Interpreter)
+
 if(Python3_FOUND)
   add_custom_target(benchmark-path
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/benchmark/path_benchmark.py"
@@ -123,6 +124,11 @@ endif()
 # thread_local light point) must pass the same statistical and determinism tests.
 caustic_add_solution(NAME two-call-lights DIR "${CMAKE_CURRENT_SOURCE_DIR}/alternatives/two-call-lights"
                      EXECUTABLE trace-two-call-lights FALLBACK "${PROJECT_SOURCE_DIR}/reference")
+add_test(NAME "alternatives: the two-call solution differs from what it copies only in its A1.2 fix"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/tools/check_alternative_copies.py"
+          --root "${PROJECT_SOURCE_DIR}")
+set_tests_properties("alternatives: the two-call solution differs from what it copies only in its A1.2 fix"
+                     PROPERTIES LABELS unit)
 caustic_add_test_program(alternative-two-call-lights SOLUTION two-call-lights LABELS statistical SOURCES
   solution/test_sampling.cpp
   solution/test_analytic_scenes.cpp

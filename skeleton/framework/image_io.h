@@ -43,7 +43,7 @@ ChannelImage readExr(const std::filesystem::path& path);
 // Writes an 8-bit sRGB PNG of the mean, clamped to [0, 1] (a preview, not data).
 void writePngPreview(const std::filesystem::path& path, const Film& film);
 
-// The same from decoded RGB channels (used by the grader's difference images).
+// The same from interleaved linear RGB values, width * height * 3 of them.
 void writePng(const std::filesystem::path& path, int width, int height, const std::vector<float>& rgb);
 
 }  // namespace caustic

@@ -10,11 +10,4 @@ namespace caustic {
 // uniform numbers u1, u2 in [0, 1).
 Vec3 sampleCosineHemisphere(const Vec3& normal, double u1, double u2);
 
-// The density of sampleCosineHemisphere, per unit solid angle (framework: for tests).
-inline double cosineHemispherePdf(const Vec3& normal, const Vec3& direction)
-{
-    const double cosine = glm::dot(normal, direction);
-    return cosine > 0.0 ? cosine * kInvPi : 0.0;
-}
-
 }  // namespace caustic

@@ -68,13 +68,6 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& description)
     std::unique_ptr<Scene> scene(new Scene());
     scene->file_ = description.file;
     scene->cameraDescription_ = description.camera;
-    scene->boundsMin_ = Vec3(std::numeric_limits<double>::infinity());
-    scene->boundsMax_ = -scene->boundsMin_;
-    auto grow = [&](const Vec3& p) {
-        scene->boundsMin_ = glm::min(scene->boundsMin_, p);
-        scene->boundsMax_ = glm::max(scene->boundsMax_, p);
-    };
-
     scene->materials_.reserve(description.shapes.size());
     for (const ShapeDescription& shape : description.shapes) {
         const int materialIndex = static_cast<int>(scene->materials_.size());
@@ -83,19 +76,11 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& description)
             const Sphere sphere = worldSphere(shape);
             scene->spheres_.push_back(sphere);
             scene->sphereMaterials_.push_back(materialIndex);
-            grow(sphere.center - Vec3(sphere.radius));
-            grow(sphere.center + Vec3(sphere.radius));
         } else {
             const Parallelogram square = worldSquare(shape);
             scene->squares_.push_back(square);
             scene->squareMaterials_.push_back(materialIndex);
-            for (double u : {0.0, 1.0})
-                for (double v : {0.0, 1.0}) grow(square.pointAt(u, v));
         }
-    }
-    if (description.shapes.empty()) {
-        scene->boundsMin_ = Vec3(-1.0);
-        scene->boundsMax_ = Vec3(1.0);
     }
 
     for (const PointLightDescription& light : description.pointLights)

@@ -40,15 +40,10 @@ public:
     const CameraDescription& cameraDescription() const { return cameraDescription_; }
     const std::string& file() const { return file_; }
 
-    std::size_t primitiveCount() const { return spheres_.size() + squares_.size(); }
     const std::vector<Sphere>& spheres() const { return spheres_; }
     const std::vector<Parallelogram>& squares() const { return squares_; }
     const Material& sphereMaterial(std::size_t i) const { return materials_[sphereMaterials_[i]]; }
     const Material& squareMaterial(std::size_t i) const { return materials_[squareMaterials_[i]]; }
-
-    // A bounding box of all geometry (used to size photon-map search radii and epsilons).
-    Vec3 boundsMin() const { return boundsMin_; }
-    Vec3 boundsMax() const { return boundsMax_; }
 
 private:
     Scene() = default;
@@ -61,7 +56,6 @@ private:
     std::vector<Parallelogram> squares_;
     std::vector<int> squareMaterials_;
     std::vector<std::unique_ptr<Light>> lights_;
-    Vec3 boundsMin_{0.0}, boundsMax_{0.0};
 };
 
 }  // namespace caustic

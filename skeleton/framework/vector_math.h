@@ -24,14 +24,6 @@ inline double maxComponent(const Vec3& v)
 {
     return std::max(v.x, std::max(v.y, v.z));
 }
-inline double minComponent(const Vec3& v)
-{
-    return std::min(v.x, std::min(v.y, v.z));
-}
-inline double averageComponent(const Vec3& v)
-{
-    return (v.x + v.y + v.z) / 3.0;
-}
 inline bool isBlack(const Vec3& v)
 {
     return v.x == 0.0 && v.y == 0.0 && v.z == 0.0;

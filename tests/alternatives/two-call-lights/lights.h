@@ -1,7 +1,8 @@
 // An alternative correct solution of A1.2: fix (a), the original two-call interface with
 // the light point kept per thread between getDirection and getAttenuation. The tests of
 // tests/solution/ are built against it too (program alternative-two-call-lights), to show
-// that they are fair to both fixes the handout allows. The rest is the skeleton's lights.h.
+// that they are fair to both fixes the handout allows. The rest is the skeleton's lights.h
+// (tests/tools/check_alternative_copies.py fails when the two drift apart).
 //
 // lights.h: the scene's lights, and task A1.2 (area lights). This file is yours to edit.
 //

@@ -1,5 +1,6 @@
 // An alternative correct solution: the reference material.cpp with directLighting written
-// for fix (a) of A1.2 (the two-call interface; see lights.h beside it).
+// for fix (a) of A1.2 (the two-call interface; see lights.h beside it). Everything else must
+// stay as in reference/material.cpp (tests/tools/check_alternative_copies.py checks it).
 #include "material.h"
 
 #include "lights.h"
