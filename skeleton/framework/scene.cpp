@@ -96,6 +96,10 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& description)
 bool Scene::intersect(const Ray& ray, double tMin, double tMax, Hit& hit) const
 {
     ++threadCounters().rays;
+    // A zero direction is what the stubs of unwritten tasks return ("no direction", see
+    // not_implemented.h): it hits nothing, for every caller (eye paths, photons, gathering),
+    // rather than the surface it starts on.
+    if (isBlack(ray.direction)) return false;
     int nearestSphere = -1, nearestSquare = -1;
     double nearest = tMax;
     for (std::size_t i = 0; i < spheres_.size(); ++i) {
