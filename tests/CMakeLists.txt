@@ -11,7 +11,8 @@ find_package(Boost 1.81 REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 include(Catch)
 
-add_library(caustic_test_main OBJECT support/catch_main.cpp)
+set(caustic_solution_tests "${PROJECT_SOURCE_DIR}/skeleton/tests")
+add_library(caustic_test_main OBJECT "${caustic_solution_tests}/support/catch_main.cpp")
 target_link_libraries(caustic_test_main PUBLIC Catch2::Catch2)
 
 # caustic_add_test_program(<name> LABELS <labels...> SOLUTION <solution> SOURCES <files...>)
@@ -38,14 +39,14 @@ caustic_add_test_program(framework-unit SOLUTION reference LABELS unit SOURCES
 
 # The solution's tests, here for the reference; the grader builds them for submissions.
 caustic_add_test_program(reference-unit SOLUTION reference LABELS unit SOURCES
-  solution/test_optics.cpp)
+  ${caustic_solution_tests}/solution/test_optics.cpp)
 caustic_add_test_program(reference-statistical SOLUTION reference LABELS statistical SOURCES
-  solution/test_sampling.cpp
-  solution/test_analytic_scenes.cpp
-  solution/test_photon_mapping.cpp
-  solution/test_photon_consistency.cpp)
+  ${caustic_solution_tests}/solution/test_sampling.cpp
+  ${caustic_solution_tests}/solution/test_analytic_scenes.cpp
+  ${caustic_solution_tests}/solution/test_photon_mapping.cpp
+  ${caustic_solution_tests}/solution/test_photon_consistency.cpp)
 caustic_add_test_program(reference-determinism SOLUTION reference LABELS determinism SOURCES
-  solution/test_determinism.cpp)
+  ${caustic_solution_tests}/solution/test_determinism.cpp)
 
 # Benchmark tools (built always; the benchmark itself is opt-in, see benchmark/README.md).
 add_executable(image-error benchmark/image_error.cpp)
@@ -130,6 +131,6 @@ add_test(NAME "alternatives: the two-call solution differs from what it copies o
 set_tests_properties("alternatives: the two-call solution differs from what it copies only in its A1.2 fix"
                      PROPERTIES LABELS unit)
 caustic_add_test_program(alternative-two-call-lights SOLUTION two-call-lights LABELS statistical SOURCES
-  solution/test_sampling.cpp
-  solution/test_analytic_scenes.cpp
-  solution/test_determinism.cpp)
+  ${caustic_solution_tests}/solution/test_sampling.cpp
+  ${caustic_solution_tests}/solution/test_analytic_scenes.cpp
+  ${caustic_solution_tests}/solution/test_determinism.cpp)

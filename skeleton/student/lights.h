@@ -6,8 +6,8 @@
 // PointLight is complete: it is the worked example of the interface. You write AreaLight's
 // two functions in lights.cpp, and may add members here (see AreaLight below).
 //
-// How it is checked: the grader's tests whose names start with "A1.2" (in the course
-// repository: tests/solution/) compare the irradiance under a square light with its closed
+// How it is checked: the grader's tests whose names start with "A1.2" (in your copy:
+// skeleton/tests/solution/) compare the irradiance under a square light with its closed
 // form (t-test), check that the light points are uniform over the square (chi-square), and
 // that no light arrives behind the emitting face or through an occluder.
 #pragma once

@@ -1,5 +1,5 @@
 // The per-sample random streams: range, independence of keys, uniformity.
-#include "../support/statistics.h"
+#include "../../skeleton/tests/support/statistics.h"
 #include "random.h"
 
 #include <catch2/catch.hpp>
