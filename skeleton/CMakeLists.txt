@@ -33,3 +33,6 @@ target_link_libraries(caustic_core
   PRIVATE Boost::program_options OpenEXR::OpenEXR PNG::PNG nanoflann::nanoflann)
 
 caustic_add_solution(NAME skeleton DIR "${CMAKE_CURRENT_SOURCE_DIR}/student" EXECUTABLE trace)
+
+# The image statistics and compare-images (shared with the grader).
+add_subdirectory(grading)

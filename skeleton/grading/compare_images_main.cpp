@@ -1,0 +1,218 @@
+// compare-images: the statistics of the grader, as a program of the student's copy.
+//
+//   compare-images reference --layout L.json --units N --out REF.json [--mean-out REF.exr] IMAGE.exr...
+//       The reference's block and region statistics from one image (path tracing: its
+//       per-pixel variances) or from several independent images (photon passes).
+//   compare-images test --reference REF.json --units N --image SUB.exr --out DIR
+//                       [--alpha A] [--threshold-scale S] [--reference-image REF.exr]
+//       Tests a render of N units against the reference: DIR/comparison.json (the verdict)
+//       and pictures. Exit 0 when the comparison was made, whatever it found.
+//   compare-images diff A.exr B.exr [--block 16] [--alpha 0.01] [--out DIR]
+//       Two renders of one scene (say yours and a shipped reference), block by block, each
+//       with its own variance. A quick look, not the grader's test (see handouts/faq.md).
+#include "comparison_json.h"
+#include "comparison_pictures.h"
+#include "film.h"
+
+#include <boost/program_options.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+namespace caustic {
+namespace {
+
+namespace po = boost::program_options;
+namespace json = boost::json;
+
+po::variables_map parse(int argc, char** argv, const po::options_description& options,
+                        const po::positional_options_description& positional)
+{
+    po::variables_map values;
+    po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(), values);
+    po::notify(values);
+    return values;
+}
+
+// The images' own mean and spread, as a film: what a photon reference's passes add up to.
+void writeMeanExr(const std::filesystem::path& path, const std::vector<ChannelImage>& images)
+{
+    Film film(images[0].width, images[0].height);
+    for (const ChannelImage& image : images)
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x) {
+                const std::size_t i = std::size_t(y) * image.width + x;
+                film.pixel(x, y).add(Radiance(image.channel("R", "image")[i], image.channel("G", "image")[i],
+                                              image.channel("B", "image")[i]));
+            }
+    ImageMetadata metadata;
+    metadata.numbers["replicates"] = double(images.size());
+    writeFilmExr(path, film, metadata);
+}
+
+int reference(int argc, char** argv)
+{
+    std::string layoutPath, outPath, meanOut;
+    double units = 0;
+    std::vector<std::string> imagePaths;
+    po::options_description options;
+    options.add_options()("layout", po::value(&layoutPath)->required())("units", po::value(&units)->required())(
+        "out", po::value(&outPath)->required())("mean-out", po::value(&meanOut))("images",
+                                                                                 po::value(&imagePaths)->required());
+    po::positional_options_description positional;
+    positional.add("images", -1);
+    parse(argc, argv, options, positional);
+    if (!(units >= 1)) throw std::runtime_error("--units must be at least 1");
+
+    const ComparisonLayout layout = layoutFromJson(readJsonFile(layoutPath));
+    std::vector<ChannelImage> images;
+    for (const std::string& path : imagePaths) {
+        images.push_back(readExr(path));
+        if (const auto problems = imageProblems(images.back(), path, layout.width, layout.height); !problems.empty())
+            throw std::runtime_error(problems.front());
+    }
+    writeJsonFile(outPath, referenceToJson(referenceStatistics(layout, images, units)));
+    if (!meanOut.empty()) writeMeanExr(meanOut, images);
+    return 0;
+}
+
+int test(int argc, char** argv)
+{
+    std::string referencePath, imagePath, outDir, referenceImagePath;
+    ComparisonSettings settings;
+    po::options_description options;
+    options.add_options()("reference", po::value(&referencePath)->required())(
+        "units", po::value(&settings.submissionUnits)->required())("image", po::value(&imagePath)->required())(
+        "out", po::value(&outDir)->required())("alpha", po::value(&settings.familyAlpha))(
+        "threshold-scale", po::value(&settings.thresholdScale))("reference-image", po::value(&referenceImagePath));
+    parse(argc, argv, options, {});
+    if (!(settings.submissionUnits >= 1)) throw std::runtime_error("--units must be at least 1");
+    if (!(settings.thresholdScale >= 1)) throw std::runtime_error("--threshold-scale must be at least 1");
+
+    const ReferenceStatistics referenceStats = referenceFromJson(readJsonFile(referencePath));
+    const std::filesystem::path out(outDir);
+    std::filesystem::create_directories(out);
+    ChannelImage submission;
+    std::vector<std::string> problems;
+    try {
+        submission = readExr(imagePath);
+        problems = imageProblems(submission, std::filesystem::path(imagePath).filename().string(),
+                                 referenceStats.layout.width, referenceStats.layout.height);
+    } catch (const std::exception& error) {
+        problems.push_back(error.what());
+    }
+    if (!problems.empty()) {
+        json::array list;
+        for (const std::string& problem : problems) list.push_back(json::string(problem));
+        writeJsonFile(out / "comparison.json", json::object{{"passed", false}, {"imageProblems", list}});
+        std::printf("image refused: %s\n", problems.front().c_str());
+        return 0;
+    }
+    const Comparison comparison = compareWithReference(referenceStats, submission, settings);
+    json::value verdict = comparisonToJson(referenceStats, comparison, settings);
+    writePreviewPng(out / "submission.png", submission);
+    writeBlockMapPng(out / "blocks.png", referenceStats, comparison);
+    if (!referenceImagePath.empty()) {
+        const ChannelImage referenceImage = readExr(referenceImagePath);
+        writePreviewPng(out / "reference.png", referenceImage);
+        writeRelativeDifferencePng(out / "difference.png", submission, referenceImage);
+    }
+    writeJsonFile(out / "comparison.json", verdict);
+    std::printf("%s: %d of %d tests rejected at |z| > %.2f\n", comparison.passed() ? "passed" : "FAILED",
+                comparison.rejectedCount, comparison.testCount, comparison.criticalZ);
+    return 0;
+}
+
+// The student's quick comparison: each image's own variances, block by block.
+int diff(int argc, char** argv)
+{
+    std::string first, second, outDir;
+    int block = 16;
+    double alpha = 0.01;
+    po::options_description options;
+    options.add_options()("a", po::value(&first)->required())("b", po::value(&second)->required())(
+        "block", po::value(&block))("alpha", po::value(&alpha))("out", po::value(&outDir));
+    po::positional_options_description positional;
+    positional.add("a", 1).add("b", 1);
+    parse(argc, argv, options, positional);
+
+    const ChannelImage a = readExr(first), b = readExr(second);
+    if (const auto problems = imageProblems(a, first, b.width, b.height); !problems.empty())
+        throw std::runtime_error(problems.front());
+    ComparisonLayout layout{b.width, b.height, block, {}};
+    // B's statistics with its variance per unit of 1: then A's own variance is added below.
+    const ReferenceStatistics bStats = referenceStatistics(layout, {b}, 1.0);
+    const ReferenceStatistics aStats = referenceStatistics(layout, {a}, 1.0);
+    ReferenceStatistics combined = bStats;
+    for (std::size_t i = 0; i < combined.values.size(); ++i) {
+        // Var(mean_a - mean_b) = Var(mean_a) + Var(mean_b): put the sum in unitVariance with
+        // one unit on each side (units = infinity for b).
+        combined.values[i].unitVariance = aStats.values[i].unitVariance + bStats.values[i].unitVariance;
+        combined.values[i].units = 1e300;
+        combined.values[i].degreesOfFreedom = 1e9;
+    }
+    ComparisonSettings settings;
+    settings.familyAlpha = alpha;
+    const Comparison comparison = compareWithReference(combined, a, settings);
+    std::printf("%s vs %s: %dx%d, blocks of %d, Sidak-corrected alpha %.3g -> |z| > %.2f\n", first.c_str(),
+                second.c_str(), a.width, a.height, block, alpha, comparison.criticalZ);
+    std::vector<const AreaTest*> sorted;
+    for (const AreaTest& t : comparison.tests) sorted.push_back(&t);
+    std::sort(sorted.begin(), sorted.end(),
+              [](const AreaTest* x, const AreaTest* y) { return std::abs(x->z) > std::abs(y->z); });
+    std::printf("  worst areas:  %-16s %-3s %12s %12s %8s %8s\n", "area", "ch", "first", "second", "ratio", "z");
+    const char* channels[3] = {"R", "G", "B"};
+    for (std::size_t i = 0; i < std::min<std::size_t>(8, sorted.size()); ++i) {
+        const AreaTest& t = *sorted[i];
+        std::printf("                %-16s %-3s %12.5g %12.5g %8.4f %8.2f%s\n",
+                    combined.areas[std::size_t(t.area)].name.c_str(), channels[t.channel], t.submissionMean,
+                    t.referenceMean, t.referenceMean != 0 ? t.submissionMean / t.referenceMean : 0.0, t.z,
+                    t.rejected ? "  rejected" : "");
+    }
+    std::printf("%s: %d of %d tests rejected\n", comparison.passed() ? "agree" : "DIFFER", comparison.rejectedCount,
+                comparison.testCount);
+    if (!a.metadata.text.count("method") || a.metadata.text.at("method") == "photon")
+        std::printf(
+            "note: photon-mapped pixels of one pass share a photon map, so their own variances understate the\n"
+            "      block variance; for photon images this comparison rejects too often (use the public tests)\n");
+    if (!outDir.empty()) {
+        const std::filesystem::path out(outDir);
+        std::filesystem::create_directories(out);
+        writeRelativeDifferencePng(out / "difference.png", a, b);
+        writeBlockMapPng(out / "blocks.png", combined, comparison);
+        std::printf("wrote %s and %s\n", (out / "difference.png").c_str(), (out / "blocks.png").c_str());
+    }
+    return comparison.passed() ? 0 : 1;
+}
+
+}  // namespace
+}  // namespace caustic
+
+int main(int argc, char** argv)
+{
+    const std::string usage =
+        "usage: compare-images reference --layout L.json --units N --out REF.json [--mean-out M.exr] IMAGE.exr...\n"
+        "       compare-images test --reference REF.json --units N --image SUB.exr --out DIR [--alpha A]\n"
+        "                           [--threshold-scale S] [--reference-image REF.exr]\n"
+        "       compare-images diff A.exr B.exr [--block 16] [--alpha 0.01] [--out DIR]\n";
+    if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+        std::cout << usage;
+        return argc < 2 ? 2 : 0;
+    }
+    const std::string command = argv[1];
+    try {
+        if (command == "reference") return caustic::reference(argc - 1, argv + 1);
+        if (command == "test") return caustic::test(argc - 1, argv + 1);
+        if (command == "diff") return caustic::diff(argc - 1, argv + 1);
+        std::cerr << "compare-images: unknown command '" << command << "'\n" << usage;
+        return 2;
+    } catch (const boost::program_options::error& error) {
+        std::cerr << "compare-images " << command << ": " << error.what() << "\n" << usage;
+        return 2;
+    } catch (const std::exception& error) {
+        std::cerr << "compare-images " << command << ": " << error.what() << '\n';
+        return 4;
+    }
+}

@@ -1,0 +1,28 @@
+// The comparison's files: the layout a test case asks for, the reference's statistics, and
+// the verdict, as JSON (Boost.JSON). The grader's driver and a student's self-check read
+// these files; neither recomputes anything.
+#pragma once
+
+#include "image_statistics.h"
+
+#include <boost/json.hpp>
+
+#include <filesystem>
+
+namespace caustic {
+
+ComparisonLayout layoutFromJson(const boost::json::value& json);
+boost::json::value layoutToJson(const ComparisonLayout& layout);
+
+boost::json::value referenceToJson(const ReferenceStatistics& reference);
+ReferenceStatistics referenceFromJson(const boost::json::value& json);
+
+// The verdict: counts, threshold, every rejected test and the worst tests, per-region rows.
+boost::json::value comparisonToJson(const ReferenceStatistics& reference, const Comparison& comparison,
+                                    const ComparisonSettings& settings);
+
+boost::json::value readJsonFile(const std::filesystem::path& path);
+// Written to a temporary file beside `path`, then renamed: a reader never sees half a file.
+void writeJsonFile(const std::filesystem::path& path, const boost::json::value& json);
+
+}  // namespace caustic

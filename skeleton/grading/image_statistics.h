@@ -1,0 +1,115 @@
+// Block and region statistics of rendered images, and the test that compares a render with
+// a reference. One implementation, used by the grader (tests/grader/) and by a student's
+// own self-checks (skeleton/grading/): the same data give the same verdict.
+//
+// The unit of independence. A render is an average of independent "units": camera samples
+// for the path tracer (each pixel's samples are independent of every other pixel's), whole
+// passes for the photon mapper (all pixels of one pass share its photon maps). A reference
+// records, for every tested area (a block of pixels or a named region), the mean and the
+// variance of ONE unit's estimate of that area's mean ("unit variance"). A render made of n
+// units then has, if it is correct, an area mean whose variance is unitVariance / n.
+//
+// Why the reference's variance and not the submission's own: a render's own variance is
+// low exactly when it missed the rare bright paths (caustics seen through glass), which
+// makes a correct render look "significantly too dark"; it can also be forged by the code
+// under test. The reference's variance is measured on many more units, includes the rare
+// paths, and is out of reach of the submission.
+#pragma once
+
+#include "image_io.h"
+#include "vector_math.h"
+
+#include <string>
+#include <vector>
+
+namespace caustic {
+
+// A rectangle of pixels [x0, x1) x [y0, y1), y counted from the top row.
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    int pixelCount() const { return (x1 - x0) * (y1 - y0); }
+};
+
+// A region with a name a student can read ("caustic under the glass sphere"), given in
+// fractions of the image's width and height so that it holds at any resolution.
+struct NamedRegion {
+    std::string name;
+    double left = 0, top = 0, right = 1, bottom = 1;
+};
+
+// What is tested in an image: square blocks tiling it, plus named regions, plus the whole
+// image. Blocks at the right and bottom edges may be smaller.
+struct ComparisonLayout {
+    int width = 0, height = 0;
+    int blockSize = 8;
+    std::vector<NamedRegion> regions;
+};
+
+struct TestedArea {
+    std::string name;  // "block (3, 5)", a region's name, or "whole image"
+    std::string kind;  // "block", "region" or "image"
+    PixelRect rect;
+};
+
+std::vector<TestedArea> testedAreas(const ComparisonLayout& layout);
+
+// The reference's knowledge of one area.
+struct AreaReference {
+    Radiance mean{0.0};
+    Radiance unitVariance{0.0};
+    double units = 0;  // how many units the reference's mean averages
+    double degreesOfFreedom = 0;  // of unitVariance's estimate
+};
+
+struct ReferenceStatistics {
+    ComparisonLayout layout;
+    std::vector<TestedArea> areas;
+    std::vector<AreaReference> values;  // parallel to areas
+};
+
+// From K images of `unitsPerImage` units each, all of the layout's size. With K = 1 the
+// unit variance comes from the per-pixel variance channels (valid when pixels are
+// independent: path tracing); with K >= 2 from the spread of the K area means (valid
+// always: photon mapping, whose pixels within a pass are correlated).
+ReferenceStatistics referenceStatistics(const ComparisonLayout& layout, const std::vector<ChannelImage>& images,
+                                        double unitsPerImage);
+
+// Before any statistics: is the image what was asked for? Empty when it is; else one
+// message per problem ("64x48, expected 64x64", "12 NaN values (first at pixel (3, 7) R)").
+std::vector<std::string> imageProblems(const ChannelImage& image, const std::string& file, int width, int height);
+
+// One area and channel of the comparison.
+struct AreaTest {
+    int area = 0;  // index into ReferenceStatistics::areas
+    int channel = 0;  // 0 R, 1 G, 2 B
+    double submissionMean = 0, referenceMean = 0;
+    double standardError = 0;  // of the difference
+    double z = 0;  // (submission - reference) / standardError; +-inf when an exact value differs
+    bool rejected = false;
+};
+
+struct ComparisonSettings {
+    double submissionUnits = 1;  // spp (path) or passes (photon) the submission was asked for
+    double familyAlpha = 0.001;  // false-failure rate of this whole comparison
+    double thresholdScale = 1;  // calibration: >1 where the reference's own renders showed heavier tails
+};
+
+struct Comparison {
+    std::vector<AreaTest> tests;  // every area x channel
+    int testCount = 0;
+    double criticalZ = 0;  // |z| beyond this rejects
+    int rejectedCount = 0;
+    bool passed() const { return rejectedCount == 0; }
+};
+
+// The Sidak-corrected two-sided threshold for `tests` tests at family-wise `alpha`, from
+// Student's t with the reference's degrees of freedom (normal when they are many).
+double criticalValue(double familyAlpha, int tests, double degreesOfFreedom);
+
+Comparison compareWithReference(const ReferenceStatistics& reference, const ChannelImage& submission,
+                                const ComparisonSettings& settings);
+
+// The mean of channel c over a rectangle.
+double areaMean(const ChannelImage& image, const PixelRect& rect, int channel);
+
+}  // namespace caustic
