@@ -16,7 +16,8 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const argv[], 
     po::options_description visible("Options");
     visible.add_options()("help,h", "show this help")("output,o", po::value(&line.outputPath)->required(),
                                                       "output OpenEXR file (a PNG preview is written beside it)")(
-        "method,m", po::value(&line.method)->default_value(line.method), "light transport: path | photon")(
+        "method,m", po::value(&line.method)->default_value(line.method),
+        "light transport: path | photon | path-no-nee (no light sampling)")(
         "spp,s", po::value(&spp), "camera samples per pixel, per pass (default: path 64, photon 4)")(
         "passes,p", po::value(&passes), "independent passes (photon: default 8; path: default 1)")(
         "seed", po::value(&line.seed)->default_value(line.seed), "random seed; the same seed gives the same image")(
@@ -70,8 +71,8 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const argv[], 
         requirePositive("k-nearest", line.nearestPhotons);
         requirePositive("gather-rays", line.gatherRays);
         if (!(line.maxRadius > 0.0)) throw po::error("--max-radius must be positive");
-        if (line.method != "path" && line.method != "photon")
-            throw po::error("--method must be 'path' or 'photon', not '" + line.method + "'");
+        if (line.method != "path" && line.method != "path-no-nee" && line.method != "photon")
+            throw po::error("--method must be 'path', 'path-no-nee' or 'photon', not '" + line.method + "'");
     } catch (const po::error& error) {
         std::cerr << programName << ": " << error.what() << "\n\n";
         usage(std::cerr);

@@ -1,6 +1,7 @@
 #include "integrator_factory.h"
 
 #include "path_integrator.h"
+#include "path_no_nee_integrator.h"
 #include "photon_integrator.h"
 
 #include <stdexcept>
@@ -25,6 +26,7 @@ MethodPlan planMethod(const CommandLine& line)
 std::unique_ptr<Integrator> makeIntegrator(const CommandLine& line, const Scene& scene)
 {
     if (line.method == "path") return std::make_unique<PathIntegrator>(scene);
+    if (line.method == "path-no-nee") return std::make_unique<PathNoNeeIntegrator>(scene);
     if (line.method == "photon") {
         PhotonSettings settings;
         settings.globalPhotons = line.globalPhotons;

@@ -16,7 +16,7 @@ struct MethodPlan {
     int samplesPerEstimate = 1;
 };
 
-// path: one pass, every camera sample an independent estimate (or, with --passes K, K
+// path (and path-no-nee): one pass, every camera sample an independent estimate (or, with --passes K, K
 // passes of spp samples each). photon: K passes (default 8), each pass's pixel mean over
 // its spp samples (default 4) one estimate, since samples within a pass share the photon maps.
 MethodPlan planMethod(const CommandLine& line);
