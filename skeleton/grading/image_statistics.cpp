@@ -118,7 +118,7 @@ std::vector<std::string> imageProblems(const ChannelImage& image, const std::str
         const char* what;
         long long count = 0;
         std::string first;
-    } nan{"NaN"}, inf{"infinite"}, negative{"negative"};
+    } nan{"NaN", 0, {}}, inf{"infinite", 0, {}}, negative{"negative", 0, {}};
     for (int c = 0; c < 3; ++c) {
         const std::vector<float>& values = image.channels.at(kChannels[c]);
         for (std::size_t i = 0; i < values.size(); ++i) {

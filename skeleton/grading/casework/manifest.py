@@ -1,0 +1,203 @@
+"""The grading manifest: which scenes are rendered how, and which test cases judge them.
+
+One reader for the grader (tests/grader/) and for a student's self-check
+(skeleton/grading/check_public.py), so both see the same test cases, settings and seeds.
+The manifest is assignments/<name>/grading.json; its optional "include" names a second file
+(the cases students do not receive), which is merged in when it exists.
+"""
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import pathlib
+
+VISIBILITIES = ("visible", "after_due_date", "after_published", "hidden")
+METHODS = ("path", "photon")
+# Seeds at or above this are the references' own (regeneration and calibration); grading
+# seeds stay below, so a submission is never graded with a reference's random numbers.
+REFERENCE_SEED_BASE = 1 << 62
+PHOTON_SETTINGS = {"globalPhotons": "--global-photons", "causticPhotons": "--caustic-photons",
+                   "kNearest": "--k-nearest", "maxRadius": "--max-radius", "gatherRays": "--gather-rays"}
+
+
+class ManifestError(Exception):
+    """A manifest that cannot be used; the message names the file and what to fix."""
+
+
+@dataclasses.dataclass(frozen=True)
+class Render:
+    """How one scene is rendered for grading: the same for the reference and every submission."""
+    id: str
+    scene: pathlib.Path
+    method: str
+    width: int
+    height: int
+    block_size: int
+    spp: int  # per pass for photon mapping
+    passes: int  # 1 for path tracing
+    photon: dict
+    regions: tuple  # (name, (left, top, right, bottom)) pairs
+    hidden: bool  # defined in the included (hidden) file: its reference lives there too
+
+    @property
+    def units(self) -> int:
+        """The render's independent units: camera samples (path) or passes (photon)."""
+        return self.spp if self.method == "path" else self.passes
+
+    def layout(self) -> dict:
+        return {"width": self.width, "height": self.height, "blockSize": self.block_size,
+                "regions": [{"name": name, "rect": list(rect)} for name, rect in self.regions]}
+
+    def trace_arguments(self, seed: int, *, spp: int | None = None, passes: int | None = None) -> list[str]:
+        """trace's options for this render (the scene path and -o come first, from the caller)."""
+        arguments = ["--method", self.method, "--width", str(self.width), "--height", str(self.height),
+                     "--spp", str(spp or self.spp), "--seed", str(seed), "--quiet"]
+        if self.method == "photon":
+            arguments += ["--passes", str(passes or self.passes)]
+            for key, flag in PHOTON_SETTINGS.items():
+                if key in self.photon:
+                    arguments += [flag, str(self.photon[key])]
+        return arguments
+
+    def fingerprint(self, scene_text: str) -> str:
+        """What a reference must have been rendered from: the settings and the scene's bytes."""
+        settings = {"scene": scene_text, "method": self.method, "width": self.width, "height": self.height,
+                    "spp": self.spp, "passes": self.passes, "photon": self.photon, "layout": self.layout()}
+        return hashlib.sha256(json.dumps(settings, sort_keys=True).encode()).hexdigest()
+
+
+@dataclasses.dataclass(frozen=True)
+class TestCase:
+    id: str
+    title: str  # starts with the task id, as Gradescope shows it
+    tasks: tuple
+    render: Render
+    points: float
+    visibility: str
+    build: str  # "task": the submission's files of these tasks over the reference; "submission": all its own
+    time_limit: float
+
+
+@dataclasses.dataclass(frozen=True)
+class Manifest:
+    path: pathlib.Path
+    assignment: str
+    family_alpha: float
+    reference_spp: int
+    reference_passes: int
+    calibration_renders: int
+    renders: dict
+    cases: tuple
+    hidden_dir: pathlib.Path | None  # the included file's folder, when it was found
+
+    @property
+    def directory(self) -> pathlib.Path:
+        return self.path.parent
+
+    def reference_dir(self, render: Render) -> pathlib.Path:
+        if render.hidden:
+            return self.hidden_dir / "references"
+        return self.directory / "references" / "grading"
+
+    def case_alpha(self) -> float:
+        """Each case's share of the family-wise false-failure rate (Sidak over the cases)."""
+        return 1.0 - (1.0 - self.family_alpha) ** (1.0 / len(self.cases))
+
+    def case_seed(self, grading_seed: int, case: TestCase) -> int:
+        """A case's own seed, so that the cases are independent of one another."""
+        digest = hashlib.sha256(f"{grading_seed}:{case.id}".encode()).digest()
+        return int.from_bytes(digest[:8], "little") % (REFERENCE_SEED_BASE - 1) + 1
+
+
+def _require(condition: bool, file: pathlib.Path, message: str):
+    if not condition:
+        raise ManifestError(f"{file}: {message}")
+
+
+def _read_json(file: pathlib.Path) -> dict:
+    try:
+        return json.loads(file.read_text())
+    except FileNotFoundError:
+        raise ManifestError(f"{file}: no such file (give --assignment the folder that holds grading.json)")
+    except json.JSONDecodeError as error:
+        raise ManifestError(f"{file}:{error.lineno}:{error.colno}: not valid JSON: {error.msg}")
+
+
+def _render(render_id: str, entry: dict, defaults: dict, folder: pathlib.Path, file: pathlib.Path,
+            hidden: bool) -> Render:
+    where = f"render '{render_id}'"
+    _require(isinstance(entry, dict), file, f"{where} must be an object")
+    known = {"scene", "method", "spp", "passes", "width", "height", "blockSize", "regions", *PHOTON_SETTINGS}
+    unknown = set(entry) - known
+    _require(not unknown, file, f"{where}: unknown key(s) {sorted(unknown)}; known: {sorted(known)}")
+    method = entry.get("method")
+    _require(method in METHODS, file, f"{where}: method must be one of {METHODS}, not {method!r}")
+    scene = (folder / str(entry.get("scene", ""))).resolve()
+    _require(scene.is_file(), file, f"{where}: scene {scene} does not exist")
+    value = {key: entry.get(key, defaults.get(key)) for key in ("width", "height", "blockSize")}
+    for key in ("width", "height", "blockSize"):
+        _require(isinstance(value[key], int) and value[key] > 0, file, f"{where}: {key} must be a positive integer")
+    spp = entry.get("spp")
+    _require(isinstance(spp, int) and spp >= 1, file, f"{where}: spp must be a positive integer")
+    passes = entry.get("passes", 1)
+    _require(isinstance(passes, int) and passes >= 1, file, f"{where}: passes must be a positive integer")
+    _require(method == "photon" or passes == 1, file, f"{where}: passes are for photon mapping only")
+    _require(method == "path" or passes >= 2, file,
+             f"{where}: photon mapping needs at least 2 passes (a pass is its unit of independence)")
+    regions = []
+    for region in entry.get("regions", []):
+        rect = region.get("rect", [])
+        _require(isinstance(region.get("name"), str) and len(rect) == 4 and rect[0] < rect[2] and rect[1] < rect[3]
+                 and all(0 <= x <= 1 for x in rect), file,
+                 f"{where}: a region needs a name and rect [left, top, right, bottom] in [0, 1], left < right, top < bottom")
+        regions.append((region["name"], tuple(rect)))
+    photon = {key: entry[key] for key in PHOTON_SETTINGS if key in entry}
+    return Render(render_id, scene, method, value["width"], value["height"], value["blockSize"], spp, passes,
+                  photon, tuple(regions), hidden)
+
+
+def load(assignment_dir: pathlib.Path, *, include_hidden: bool = True) -> Manifest:
+    """Reads assignments/<a>/grading.json (and its include, when present and wanted)."""
+    file = pathlib.Path(assignment_dir) / "grading.json"
+    data = _read_json(file)
+    defaults = data.get("defaults", {})
+    references = data.get("references", {})
+    renders = {}
+    raw_cases = [(case, file) for case in data.get("testCases", [])]
+    for render_id, entry in data.get("renders", {}).items():
+        renders[render_id] = _render(render_id, entry, defaults, file.parent, file, False)
+    hidden_dir = None
+    if include_hidden and data.get("include"):
+        included = (file.parent / data["include"]).resolve()
+        if included.is_file():
+            hidden_dir = included.parent
+            extra = _read_json(included)
+            for render_id, entry in extra.get("renders", {}).items():
+                _require(render_id not in renders, included, f"render '{render_id}' is defined twice")
+                renders[render_id] = _render(render_id, entry, defaults, included.parent, included, True)
+            raw_cases += [(case, included) for case in extra.get("testCases", [])]
+    cases, seen = [], set()
+    for entry, where in raw_cases:
+        case_id = entry.get("id", "")
+        _require(case_id and case_id not in seen, where, f"test case ids must be present and unique: {case_id!r}")
+        seen.add(case_id)
+        tasks = tuple(entry.get("tasks", ()))
+        title = entry.get("title", "")
+        _require(tasks and title.startswith(tasks[0].split(".")[0]), where,
+                 f"test case {case_id}: needs tasks, and a title that starts with its task id")
+        _require(entry.get("render") in renders, where, f"test case {case_id}: unknown render {entry.get('render')!r}")
+        _require(entry.get("visibility") in VISIBILITIES, where,
+                 f"test case {case_id}: visibility must be one of {VISIBILITIES}")
+        build = entry.get("build", "task")
+        _require(build in ("task", "submission"), where, f"test case {case_id}: build is 'task' or 'submission'")
+        points = entry.get("points")
+        _require(isinstance(points, (int, float)) and points >= 0, where, f"test case {case_id}: points >= 0")
+        cases.append(TestCase(case_id, title, tasks, renders[entry["render"]], float(points), entry["visibility"],
+                              build, float(entry.get("timeLimitSeconds", defaults.get("timeLimitSeconds", 120)))))
+    _require(cases, file, "lists no test cases")
+    alpha = data.get("familyAlpha", 0.001)
+    _require(0 < alpha < 1, file, "familyAlpha must be in (0, 1)")
+    return Manifest(file, data.get("assignment", file.parent.name), alpha, int(references.get("path", {}).get("spp", 16384)),
+                    int(references.get("photon", {}).get("passes", 128)), int(references.get("calibrationRenders", 16)),
+                    renders, tuple(cases), hidden_dir)
