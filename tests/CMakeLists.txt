@@ -53,6 +53,9 @@ add_executable(image-error benchmark/image_error.cpp)
 target_link_libraries(image-error PRIVATE caustic_core)
 set_target_properties(image-error PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
+# The grader (tests/grader/): build/bin/grade.
+include(grader/grader.cmake)
+
 # The skeleton students receive: drift from the reference, untouched runs, bit-identity.
 add_subdirectory(skeleton)
 

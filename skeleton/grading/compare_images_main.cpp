@@ -106,12 +106,17 @@ int test(int argc, char** argv)
     if (!problems.empty()) {
         json::array list;
         for (const std::string& problem : problems) list.push_back(json::string(problem));
-        writeJsonFile(out / "comparison.json", json::object{{"passed", false}, {"imageProblems", list}});
+        writeJsonFile(
+            out / "comparison.json",
+            json::object{{"passed", false}, {"imageProblems", list}, {"header", metadataToJson(submission.metadata)}});
         std::printf("image refused: %s\n", problems.front().c_str());
         return 0;
     }
     const Comparison comparison = compareWithReference(referenceStats, submission, settings);
     json::value verdict = comparisonToJson(referenceStats, comparison, settings);
+    // The render's own account of itself (stubs reached, bad samples, sample count): for the
+    // grader to read as data, never as a verdict.
+    verdict.as_object()["header"] = metadataToJson(submission.metadata);
     writePreviewPng(out / "submission.png", submission);
     writeBlockMapPng(out / "blocks.png", referenceStats, comparison);
     if (!referenceImagePath.empty()) {

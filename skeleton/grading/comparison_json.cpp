@@ -113,10 +113,11 @@ json::value comparisonToJson(const ReferenceStatistics& reference, const Compari
                             {"z", finite(test.z)},
                             {"rejected", test.rejected}};
     };
-    json::array rejected, worst, regions;
+    json::array rejected, worst, regions, allZ;
     std::vector<const AreaTest*> sorted;
     for (const AreaTest& test : comparison.tests) {
         sorted.push_back(&test);
+        allZ.push_back(finite(test.z));
         if (test.rejected) rejected.push_back(row(test));
         if (reference.areas[std::size_t(test.area)].kind != "block") regions.push_back(row(test));
     }
@@ -144,7 +145,16 @@ json::value comparisonToJson(const ReferenceStatistics& reference, const Compari
                         {"rejected", rejected},
                         {"worst", worst},
                         {"regions", regions},
-                        {"blockZ", blockZ}};
+                        {"blockZ", blockZ},
+                        {"z", allZ}};
+}
+
+json::object metadataToJson(const ImageMetadata& metadata)
+{
+    json::object header;
+    for (const auto& [name, value] : metadata.text) header[name] = value;
+    for (const auto& [name, value] : metadata.numbers) header[name] = value;
+    return header;
 }
 
 json::value readJsonFile(const std::filesystem::path& path)

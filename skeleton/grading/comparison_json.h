@@ -21,6 +21,9 @@ ReferenceStatistics referenceFromJson(const boost::json::value& json);
 boost::json::value comparisonToJson(const ReferenceStatistics& reference, const Comparison& comparison,
                                     const ComparisonSettings& settings);
 
+// An image's header attributes, text and numbers, as one object.
+boost::json::object metadataToJson(const ImageMetadata& metadata);
+
 boost::json::value readJsonFile(const std::filesystem::path& path);
 // Written to a temporary file beside `path`, then renamed: a reader never sees half a file.
 void writeJsonFile(const std::filesystem::path& path, const boost::json::value& json);

@@ -1,0 +1,191 @@
+"""The grading references: rendered by the reference solution, locked, and checked before use.
+
+For every render of the manifest, `regenerate` makes, in the render's reference folder:
+  <id>.exr         the reference's mean image (and per-pixel variance), for pictures
+  <id>.stats.json  per block and region: mean and one unit's variance (compare-images reference)
+and records in references.lock.json, beside them: the render's fingerprint (settings and
+scene bytes), seeds, build id, unit count, SHA-256 of both files, and the calibration.
+
+Calibration: the reference is rendered again at the grading budget with seeds of its own
+and tested against itself. Where the pooled |z| of those renders is heavier-tailed than the
+normal law (caustics found by chance), the threshold is scaled up by the ratio of their
+99th percentile to the normal one, so that a correct submission is not failed for the
+heavy tail of its own estimator. The scale and the renders' worst |z| are in the lock.
+"""
+from __future__ import annotations
+
+import concurrent.futures
+import hashlib
+import json
+import os
+import pathlib
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "skeleton" / "grading"))
+from casework import manifest as manifest_module  # noqa: E402
+from casework.progress import ProgressLine  # noqa: E402
+
+LOCK_NAME = "references.lock.json"
+NORMAL_99 = 2.5758293035489004  # two-sided 1% point of the normal law
+
+
+class StaleReference(Exception):
+    """A reference that does not match the manifest, its scene or its lock."""
+
+
+def sha256(path: pathlib.Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def reference_seed(render_id: str, index: int) -> int:
+    """The references' seeds: at or above REFERENCE_SEED_BASE, never a grading seed."""
+    digest = int.from_bytes(hashlib.sha256(render_id.encode()).digest()[:4], "little")
+    return manifest_module.REFERENCE_SEED_BASE + (digest << 24) + index
+
+
+def _run(argv: list[str], what: str):
+    result = subprocess.run(argv, capture_output=True, text=True)
+    if result.returncode != 0:
+        raise RuntimeError(f"{what} failed (exit {result.returncode}):\n  {' '.join(argv)}\n{result.stderr.strip()}")
+    return result
+
+
+def read_lock(folder: pathlib.Path) -> dict:
+    file = folder / LOCK_NAME
+    return json.loads(file.read_text()) if file.is_file() else {}
+
+
+def write_lock(folder: pathlib.Path, lock: dict):
+    folder.mkdir(parents=True, exist_ok=True)
+    temporary = folder / (LOCK_NAME + ".partial")
+    temporary.write_text(json.dumps(lock, indent=1, sort_keys=True) + "\n")
+    temporary.replace(folder / LOCK_NAME)
+
+
+def files_of(manifest, render) -> tuple[pathlib.Path, pathlib.Path]:
+    folder = manifest.reference_dir(render)
+    return folder / f"{render.id}.exr", folder / f"{render.id}.stats.json"
+
+
+def verify(manifest, render) -> dict:
+    """The render's lock entry, after checking that its files and settings are current."""
+    exr, stats = files_of(manifest, render)
+    fix = f"regenerate them: build/bin/grade --regenerate-references --assignment {manifest.directory}"
+    entry = read_lock(exr.parent).get(render.id)
+    if entry is None or not exr.is_file() or not stats.is_file():
+        raise StaleReference(f"reference of '{render.id}' is missing in {exr.parent}; {fix}")
+    if entry["fingerprint"] != render.fingerprint(render.scene.read_text()):
+        raise StaleReference(f"reference of '{render.id}' was rendered with other settings or another version of "
+                             f"{render.scene.name}; {fix}")
+    for path, key in ((exr, "exrSha256"), (stats, "statsSha256")):
+        if sha256(path) != entry[key]:
+            raise StaleReference(f"{path} does not match its SHA-256 in {exr.parent / LOCK_NAME} (edited or "
+                                 f"corrupted); {fix}")
+    return entry
+
+
+def _render_reference(toolchain, manifest, render, work: pathlib.Path, jobs: int) -> tuple[list[str], int, list[pathlib.Path]]:
+    """Renders the reference's images; returns (seeds, units per image, images)."""
+    trace = toolchain["traceReference"]
+    if render.method == "path":
+        seed = reference_seed(render.id, 0)
+        image = work / "reference.exr"
+        _run([trace, str(render.scene), "-o", str(image)] +
+             render.trace_arguments(seed, spp=manifest.reference_spp) + ["--threads", str(jobs)],
+             f"rendering the reference of {render.id}")
+        return [str(seed)], manifest.reference_spp, [image]
+    # Photon mapping: independent single-pass renders, one process each, on every core.
+    seeds = [reference_seed(render.id, k) for k in range(manifest.reference_passes)]
+
+    def one(k_seed):
+        k, seed = k_seed
+        image = work / f"pass-{k:04d}.exr"
+        _run([trace, str(render.scene), "-o", str(image)] + render.trace_arguments(seed, passes=1) +
+             ["--threads", "1"], f"rendering pass {k} of the reference of {render.id}")
+        return image
+
+    with concurrent.futures.ThreadPoolExecutor(jobs) as pool:
+        images = list(pool.map(one, enumerate(seeds)))
+    return [str(s) for s in seeds], 1, images
+
+
+def _calibrate(toolchain, manifest, render, stats: pathlib.Path, exr: pathlib.Path, work: pathlib.Path,
+               jobs: int) -> dict:
+    """Renders the reference at the grading budget with its own seeds and tests it against itself."""
+    count = manifest.calibration_renders
+    seeds = [reference_seed(render.id, 1_000_000 + c) for c in range(count)]
+
+    def one(c_seed):
+        c, seed = c_seed
+        image = work / f"calibration-{c:03d}.exr"
+        _run([toolchain["traceReference"], str(render.scene), "-o", str(image)] + render.trace_arguments(seed) +
+             ["--threads", "1"], f"rendering calibration {c} of {render.id}")
+        out = work / f"calibration-{c:03d}"
+        _run([toolchain["compareImages"], "test", "--reference", str(stats), "--units", str(render.units),
+              "--image", str(image), "--out", str(out), "--alpha", str(manifest.case_alpha())],
+             f"testing calibration {c} of {render.id}")
+        return json.loads((out / "comparison.json").read_text())
+
+    with concurrent.futures.ThreadPoolExecutor(jobs) as pool:
+        verdicts = list(pool.map(one, enumerate(seeds)))
+    pooled = sorted(abs(z) for verdict in verdicts for z in verdict["z"])
+    q99 = pooled[min(len(pooled) - 1, int(0.99 * len(pooled)))]
+    scale = max(1.0, q99 / NORMAL_99)
+    critical = verdicts[0]["criticalZ"] * scale
+    worst = [max(abs(z) for z in verdict["z"]) for verdict in verdicts]
+    return {"renders": count, "seeds": [str(s) for s in seeds], "pooledQuantile99": q99,
+            "thresholdScale": scale, "criticalZ": critical, "worstAbsZ": worst,
+            "failuresAtCriticalZ": sum(1 for w in worst if w > critical),
+            "medianWorstAbsZ": statistics.median(worst), "buildId": verdicts[0]["header"].get("buildId", "?")}
+
+
+def regenerate(toolchain: dict, manifest, *, only: list[str] | None = None, jobs: int | None = None,
+               show_progress: bool = True) -> dict:
+    """Renders every reference of the manifest (or those named in `only`) and writes the locks."""
+    jobs = jobs or os.cpu_count() or 1
+    renders = [r for r in manifest.renders.values() if not only or r.id in only]
+    progress = ProgressLine(len(renders), "references", enabled=show_progress)
+    summary = {}
+    for index, render in enumerate(renders):
+        progress.update(index, render.id)
+        start = time.monotonic()
+        exr, stats = files_of(manifest, render)
+        exr.parent.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryDirectory(prefix=f"caustic-reference-{render.id}-") as scratch:
+            work = pathlib.Path(scratch)
+            seeds, units_each, images = _render_reference(toolchain, manifest, render, work, jobs)
+            layout = work / "layout.json"
+            layout.write_text(json.dumps(render.layout()))
+            new_stats, new_exr = work / "stats.json", work / "mean.exr"
+            argv = [toolchain["compareImages"], "reference", "--layout", str(layout), "--units", str(units_each),
+                    "--out", str(new_stats)]
+            if len(images) > 1:
+                argv += ["--mean-out", str(new_exr)]
+            else:
+                shutil.copyfile(images[0], new_exr)
+            _run(argv + [str(i) for i in images], f"reference statistics of {render.id}")
+            calibration = _calibrate(toolchain, manifest, render, new_stats, new_exr, work, jobs)
+            # Only now, with everything made, replace the old files (each by a rename).
+            for made, final in ((new_exr, exr), (new_stats, stats)):
+                shutil.copyfile(made, final.with_suffix(final.suffix + ".partial"))
+                final.with_suffix(final.suffix + ".partial").replace(final)
+        lock = read_lock(exr.parent)
+        lock[render.id] = {
+            "fingerprint": render.fingerprint(render.scene.read_text()),
+            "scene": render.scene.name, "method": render.method, "units": units_each * len(images),
+            "seeds": seeds, "buildId": calibration.pop("buildId"), "exrSha256": sha256(exr), "statsSha256": sha256(stats),
+            "calibration": calibration, "seconds": round(time.monotonic() - start, 1),
+        }
+        write_lock(exr.parent, lock)
+        summary[render.id] = lock[render.id]
+    progress.finish()
+    return summary
+
+
+def threshold_scale(entry: dict) -> float:
+    return float(entry["calibration"]["thresholdScale"])
