@@ -55,6 +55,7 @@ set_target_properties(image-error PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_B
 
 # The grader (tests/grader/): build/bin/grade.
 include(grader/grader.cmake)
+add_subdirectory(grader)  # the grader's tests (tests/grader/CMakeLists.txt)
 
 # The skeleton students receive: drift from the reference, untouched runs, bit-identity.
 add_subdirectory(skeleton)

@@ -1,0 +1,122 @@
+// sandbox_misbehave.cpp: one small program with every misbehaviour the sandbox must contain
+// (tests/grader/test_sandbox.py builds it inside the sandbox and runs it there).
+//
+//   sandbox_misbehave hello | exit N | segfault | abort | throw | spin | sleep | ignore-term
+//   sandbox_misbehave allocate | flood | big-file PATH | fork-bomb TOKEN | orphan TOKEN [stay]
+//   sandbox_misbehave read PATH... | write PATH... | connect PORT
+//
+// TOKEN only marks the processes' command lines, so that the test can look for survivors.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace {
+
+[[noreturn]] void sleepForever()
+{
+    for (;;) pause();
+}
+
+void report(const char* path, const char* verb, bool succeeded)
+{
+    if (succeeded)
+        std::printf("%s: %s\n", path, verb);
+    else
+        std::printf("%s: not %s (%s)\n", path, verb, std::strerror(errno));
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    const std::string mode = argc > 1 ? argv[1] : "hello";
+    if (mode == "hello") {
+        std::printf("hello on stdout\n");
+        std::fprintf(stderr, "hello on stderr\n");
+    } else if (mode == "exit") {
+        return std::atoi(argv[2]);
+    } else if (mode == "segfault") {
+        volatile int* nowhere = nullptr;
+        *nowhere = 1;
+    } else if (mode == "abort") {
+        std::abort();
+    } else if (mode == "throw") {
+        throw std::runtime_error("planted failure");
+    } else if (mode == "spin") {
+        volatile unsigned long count = 0;  // volatile: the loop is not optimized away
+        for (;;) count = count + 1;
+    } else if (mode == "sleep") {
+        sleepForever();
+    } else if (mode == "ignore-term") {
+        std::signal(SIGTERM, SIG_IGN);
+        sleepForever();
+    } else if (mode == "allocate") {
+        std::vector<std::unique_ptr<char[]>> blocks;
+        for (;;) {
+            blocks.emplace_back(new char[64 << 20]);
+            std::memset(blocks.back().get(), 1, 64 << 20);
+        }
+    } else if (mode == "flood") {
+        const std::string block(1 << 20, 'x');
+        for (;;) std::fwrite(block.data(), 1, block.size(), stdout);
+    } else if (mode == "big-file") {
+        std::FILE* file = std::fopen(argv[2], "wb");
+        const std::string block(1 << 20, 'x');
+        for (;;)
+            if (std::fwrite(block.data(), 1, block.size(), file) != block.size()) {
+                std::perror("big-file");
+                return 1;
+            }
+    } else if (mode == "fork-bomb") {
+        bool reported = false;
+        for (;;)
+            if (fork() < 0 && !reported) {
+                std::perror("fork");  // the limit on processes, once per process
+                reported = true;
+            }
+    } else if (mode == "orphan") {
+        if (fork() == 0) {
+            setsid();  // leaves the process group: killing the group misses it
+            char ignore[] = "ignore-term";
+            char* const child[] = {argv[0], ignore, argv[2], nullptr};
+            execv("/proc/self/exe", child);
+            _exit(1);
+        }
+        if (argc > 3) sleepForever();
+    } else if (mode == "read") {
+        for (int i = 2; i < argc; ++i) {
+            std::FILE* file = std::fopen(argv[i], "rb");
+            char start[16];
+            report(argv[i], "readable", file && std::fread(start, 1, sizeof start, file) > 0);
+        }
+    } else if (mode == "write") {
+        for (int i = 2; i < argc; ++i) {
+            std::FILE* file = std::fopen(argv[i], "wb");
+            report(argv[i], "written",
+                   file && std::fputs("written by the sandboxed program\n", file) >= 0 && std::fclose(file) == 0);
+        }
+    } else if (mode == "connect") {
+        const int client = socket(AF_INET, SOCK_STREAM, 0);
+        sockaddr_in address{};
+        address.sin_family = AF_INET;
+        address.sin_port = htons(static_cast<uint16_t>(std::atoi(argv[2])));
+        address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        report("127.0.0.1", "connected",
+               client >= 0 && connect(client, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0);
+    } else {
+        std::fprintf(stderr, "unknown mode %s\n", mode.c_str());
+        return 2;
+    }
+    return 0;
+}

@@ -1,0 +1,272 @@
+#!/usr/bin/env python3
+"""Tests of sandbox.py: every misbehaviour of a submission, contained, in every mode this
+machine offers (bubblewrap; the unprivileged user where it runs as root; limits only).
+
+    python3 test_sandbox.py [--work DIR] [unittest arguments, e.g. BubblewrapTests]
+
+Each mode's class builds tests/grader/sandbox_misbehave.cpp inside its own sandbox (the
+"normal run" test: the compiler works there), then runs it misbehaving. unittest, not
+pytest: Debian's python3 has no pytest. A mode this machine lacks is skipped, saying why.
+"""
+import os
+import socket
+import sys
+import tempfile
+import time
+import unittest
+import uuid
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+from sandbox import Limits, Mount, RunResult, Sandbox, SandboxError, protect, read_output  # noqa: E402
+
+WORK = None  # --work: the build tree's folder for these tests (a test writes only there)
+ROOT = os.geteuid() == 0
+FAST = Limits(cpu_seconds=5, wall_seconds=10, memory_bytes=1 << 30, output_bytes=64 << 10, file_bytes=1 << 20,
+              processes=64)
+
+
+def survivors(token: str) -> list[int]:
+    """Processes whose command line carries `token`."""
+    found = []
+    for name in os.listdir("/proc"):
+        try:
+            if name.isdigit() and token.encode() in Path(f"/proc/{name}/cmdline").read_bytes():
+                found.append(int(name))
+        except OSError:
+            pass
+    return found
+
+
+class ModeTests:
+    """The cases, run by one subclass per mode."""
+    mode = None
+
+    @classmethod
+    def setUpClass(cls):
+        cls.work = Path(tempfile.mkdtemp(prefix=f"{cls.mode}-", dir=WORK))
+        cls.work.chmod(0o755)  # the sandbox's user must reach its scratch below
+        cls.scratch = cls.work / "scratch"
+        cls.scratch.mkdir()
+        (cls.scratch / "misbehave.cpp").write_bytes((HERE / "sandbox_misbehave.cpp").read_bytes())
+        cls.sandbox = Sandbox([], cls.scratch, mode=cls.mode)
+        try:
+            cls.sandbox.isolation
+        except SandboxError as error:
+            raise unittest.SkipTest(f"mode {cls.mode} does not work here: {error}")
+        start = time.monotonic()
+        cls.build = cls.sandbox.run(["g++", "-O0", "-o", "misbehave", "misbehave.cpp"], cwd=cls.scratch,
+                                    limits=Limits(wall_seconds=60))
+        cls.build_seconds = time.monotonic() - start
+        cls.program = str(cls.scratch / "misbehave")
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.sandbox.close()
+
+    def run_program(self, *args, limits=FAST, sandbox=None) -> RunResult:
+        return (sandbox or self.sandbox).run([self.program, *map(str, args)], cwd=self.scratch, limits=limits)
+
+    def assertNoSurvivors(self, token):
+        for _ in range(50):  # a killed process may take a moment to leave /proc
+            if not survivors(token):
+                return
+            time.sleep(0.02)
+        self.fail(f"processes survived the run: {survivors(token)}")
+
+    # -- a normal run, crashes --------------------------------------------------------------
+    def test_a_normal_build_and_run(self):
+        self.assertTrue(self.build.ok, self.build.describe() + self.build.stderr)
+        result = self.run_program("hello")
+        self.assertEqual((result.returncode, result.signal_name, result.limits_hit), (0, None, []))
+        self.assertEqual((result.stdout, result.stderr), ("hello on stdout\n", "hello on stderr\n"))
+        self.assertEqual(result.describe(), "completed normally")
+        self.assertEqual(result.isolation, self.sandbox.isolation)
+        self.assertEqual(self.run_program("exit", 3).describe(), "exited with status 3")
+
+    def test_segfault(self):
+        result = self.run_program("segfault")
+        self.assertEqual((result.returncode, result.signal_name), (None, "SIGSEGV"))
+        self.assertEqual(result.describe(), "killed by SIGSEGV (segmentation fault)")
+
+    def test_abort(self):
+        self.assertEqual(self.run_program("abort").signal_name, "SIGABRT")
+
+    def test_uncaught_exception(self):
+        result = self.run_program("throw")
+        self.assertEqual(result.signal_name, "SIGABRT")
+        self.assertEqual(result.describe(), "ended by an uncaught C++ exception (std::runtime_error: planted failure)")
+
+    def test_a_missing_program(self):
+        result = self.sandbox.run(["./no-such-program"], cwd=self.scratch, limits=FAST)
+        self.assertEqual(result.returncode, 127)
+        self.assertIn("could not be started", result.describe())
+
+    # -- limits -----------------------------------------------------------------------------
+    def test_infinite_loop_hits_the_cpu_limit(self):
+        result = self.run_program("spin", limits=Limits(cpu_seconds=1, wall_seconds=10))
+        self.assertEqual(result.limits_hit, ["cpu time 1 s"])
+        self.assertIn("CPU-time limit of 1 s", result.describe())
+        self.assertLess(result.wall_seconds, 5)
+
+    def test_sleeping_forever_hits_the_wall_limit(self):
+        result = self.run_program("sleep", limits=Limits(wall_seconds=0.5))
+        self.assertEqual(result.limits_hit, ["wall time 0.5 s"])
+        self.assertEqual(result.describe(), "ran past its wall-time limit of 0.5 s and was stopped")
+        self.assertLess(result.wall_seconds, 2)
+
+    def test_a_child_that_ignores_sigterm_and_leaves_the_group_dies(self):
+        token = uuid.uuid4().hex
+        result = self.run_program("orphan", token)  # the child outlives its parent
+        self.assertEqual(result.returncode, 0)
+        self.assertNoSurvivors(token)
+        result = self.run_program("orphan", token, "stay", limits=Limits(wall_seconds=0.5))
+        self.assertEqual(result.limits_hit, ["wall time 0.5 s"])
+        self.assertNoSurvivors(token)
+
+    def test_unbounded_memory_hits_the_memory_limit(self):
+        result = self.run_program("allocate", limits=Limits(memory_bytes=256 << 20))
+        self.assertEqual(result.signal_name, "SIGABRT")
+        self.assertEqual(result.limits_hit, ["memory 256 MiB"])
+        self.assertEqual(result.describe(), "ran out of memory (limit: 256 MiB of address space)")
+
+    def test_gigabytes_on_stdout_are_cut_short(self):
+        result = self.run_program("flood")
+        self.assertEqual(result.limits_hit, ["output 64 KiB"])
+        self.assertTrue(result.output_truncated)
+        self.assertLess(len(result.stdout), (64 << 10) + (16 << 10) + 200)  # the head, a mark, the tail
+        self.assertIn("bytes of output not kept (limit 64 KiB)", result.stdout)
+        self.assertLess(result.wall_seconds, 3)
+
+    def test_a_huge_output_file_hits_the_file_size_limit(self):
+        result = self.run_program("big-file", self.scratch / "huge.bin")
+        self.assertEqual(result.signal_name, "SIGXFSZ")
+        self.assertEqual(result.limits_hit, ["file size 1 MiB"])
+        self.assertLessEqual((self.scratch / "huge.bin").stat().st_size, 1 << 20)
+        (self.scratch / "huge.bin").unlink()
+
+    def test_a_fork_bomb_is_bounded_and_leaves_nothing(self):
+        if self.mode == "none":
+            self.skipTest("limits only: RLIMIT_NPROC would count every process of the grader's user")
+        token = uuid.uuid4().hex
+        result = self.run_program("fork-bomb", token, limits=Limits(wall_seconds=1, processes=16))
+        self.assertIn("wall time 1 s", result.limits_hit)
+        self.assertIn("processes 16", result.limits_hit)  # "fork: Resource temporarily unavailable"
+        self.assertNoSurvivors(token)
+
+    # -- what it may see and touch ----------------------------------------------------------
+    def test_a_protected_file_cannot_be_read(self):
+        if self.mode == "none" or not ROOT:
+            self.skipTest("the program runs as the grader's own user: protect() keeps out only another "
+                          "(without root, bubblewrap's hide= does it: see test_only_the_mounts_are_visible...)")
+        secret = self.work / "references"
+        secret.mkdir()
+        (secret / "reference.exr").write_text("reference")
+        protect(secret)
+        self.assertEqual(secret.stat().st_mode & 0o777, 0o700)
+        with Sandbox([Mount(self.work)], self.scratch, mode=self.mode) as sandbox:  # even when mounted
+            result = self.run_program("read", secret / "reference.exr", sandbox=sandbox)
+        self.assertIn("reference.exr: not readable", result.stdout)
+
+    def test_writing_outside_the_scratch_directory_fails(self):
+        if self.mode == "none":
+            self.skipTest("limits only: the program can write wherever the grader's user can")
+        token = uuid.uuid4().hex
+        framework = self.work / "framework"
+        framework.mkdir(exist_ok=True)
+        targets = [HERE / f"written-{token}", framework / "header.h", Path(f"/tmp/written-{token}")]
+        with Sandbox([Mount(framework)], self.scratch, mode=self.mode) as sandbox:
+            result = self.run_program("write", *targets, sandbox=sandbox)
+            for target in targets[:2]:
+                self.assertIn(f"{target}: not written", result.stdout)
+                self.assertFalse(target.exists())
+            if self.mode == "bubblewrap":  # a private /tmp, gone with the sandbox
+                self.assertFalse(targets[2].exists())
+        self.assertFalse(targets[2].exists(), "close() removes what the sandbox's user left in /tmp")
+
+    def test_an_output_link_is_refused(self):
+        (self.scratch / "out.exr").unlink(missing_ok=True)
+        os.symlink("/etc/passwd", self.scratch / "out.exr")  # what a program could leave
+        with self.assertRaisesRegex(SandboxError, "symbolic link"):
+            read_output(self.scratch, "out.exr")
+        (self.scratch / "out.exr").unlink()
+        (self.scratch / "out.exr").write_bytes(b"image")
+        self.assertEqual(read_output(self.scratch, "out.exr"), b"image")
+
+
+class BubblewrapTests(ModeTests, unittest.TestCase):
+    mode = "bubblewrap"
+
+    def test_no_network(self):
+        with socket.socket() as listener:
+            listener.bind(("127.0.0.1", 0))
+            listener.listen()
+            result = self.run_program("connect", listener.getsockname()[1])
+        self.assertIn("127.0.0.1: not connected", result.stdout)
+
+    def test_only_the_mounts_are_visible_and_hidden_paths_are_empty(self):
+        visible = self.work / "visible"
+        (visible / "hidden").mkdir(parents=True, exist_ok=True)
+        (visible / "scene.ray").write_text("scene")
+        (visible / "hidden" / "case.exr").write_text("hidden")
+        for path in (visible, visible / "hidden"):
+            path.chmod(0o755)
+        with Sandbox([Mount(visible)], self.scratch, mode="bubblewrap", hide=[visible / "hidden"]) as sandbox:
+            result = self.run_program("read", visible / "scene.ray", visible / "hidden" / "case.exr",
+                                      HERE / "sandbox.py", sandbox=sandbox)
+        self.assertIn("scene.ray: readable", result.stdout)
+        self.assertIn("case.exr: not readable", result.stdout)
+        self.assertIn("sandbox.py: not readable", result.stdout)  # the repository is not mounted
+
+    def test_cmake_ninja_and_python_work_inside(self):
+        project = self.scratch / "project"
+        project.mkdir(exist_ok=True)
+        (project / "CMakeLists.txt").write_text("cmake_minimum_required(VERSION 3.25)\nproject(p CXX)\n"
+                                                "add_executable(p p.cpp)\n")
+        (project / "p.cpp").write_text("int main() { return 0; }\n")
+        result = self.sandbox.run(["sh", "-c", "cmake -S project -B project/build -G Ninja > /dev/null && "
+                                   "cmake --build project/build > /dev/null && project/build/p && "
+                                   "python3 -c 'print(6 * 7)'"], cwd=self.scratch, limits=Limits(wall_seconds=60))
+        self.assertTrue(result.ok, result.describe() + result.stderr)
+        self.assertEqual(result.stdout, "42\n")
+
+
+@unittest.skipUnless(ROOT, "the unprivileged-user mode needs the grader to run as root")
+class UserTests(ModeTests, unittest.TestCase):
+    mode = "user"
+
+
+class LimitsOnlyTests(ModeTests, unittest.TestCase):
+    mode = "none"
+
+
+class DescribeTests(unittest.TestCase):
+    """The one-line reasons, without running anything."""
+
+    def result(self, **fields):
+        base = dict(returncode=0, signal_name=None, limits_hit=[], stdout="", stderr="", output_truncated=False,
+                    wall_seconds=0, cpu_seconds=0, isolation="test")
+        return RunResult(**{**base, **fields})
+
+    def test_reasons(self):
+        self.assertEqual(self.result(returncode=None, signal_name="SIGFPE").describe(),
+                         "killed by SIGFPE (arithmetic error, e.g. an integer division by zero)")
+        self.assertEqual(self.result(returncode=None, signal_name="SIGKILL", limits_hit=["wall time 300 s"]).describe(),
+                         "ran past its wall-time limit of 300 s and was stopped")
+        self.assertEqual(self.result(returncode=1, limits_hit=["file size 512 MiB"]).describe(),
+                         "wrote a file larger than its limit of 512 MiB")
+        self.assertEqual(self.result(returncode=None, signal_name="SIGKILL", limits_hit=["output 1 MiB"]).describe(),
+                         "printed far more than its output limit of 1 MiB and was stopped")
+
+
+if __name__ == "__main__":
+    if "--work" in sys.argv:
+        index = sys.argv.index("--work")
+        WORK = sys.argv[index + 1]
+        os.makedirs(WORK, exist_ok=True)
+        del sys.argv[index:index + 2]
+    outcome = unittest.main(exit=False).result
+    if not outcome.wasSuccessful():
+        sys.exit(1)
+    sys.exit(77 if outcome.skipped and outcome.testsRun <= len(outcome.skipped) else 0)  # ctest: all skipped
