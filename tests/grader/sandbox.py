@@ -32,13 +32,9 @@ from __future__ import annotations
 
 import dataclasses
 import errno
-import fcntl
-import grp
 import math
 import os
-import pwd
 import re
-import selectors
 import shutil
 import signal
 import stat
@@ -48,18 +44,15 @@ import tempfile
 import threading
 import time
 import weakref
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
-OUTPUT_STOP_FACTOR = 8  # a program that prints 8x the kept output is stopped
-_TAIL_BYTES = 8 << 10  # the end of each stream is kept too: it holds the crash message
-_USER_NAME = "caustic-grader"
-_LOCK_DIRS = (Path("/run/caustic-sandbox"), Path("/var/lib/caustic-sandbox"))
-_MARK = "[caustic sandbox]"
+from sandbox_users import SandboxError, acquire_slot, give, kill_user, release_slot, unreachable
+from sandbox_watch import OUTPUT_STOP_FACTOR, Outcome, Watch, kill_now, read_all, signal_text, size_text
 
-
-class SandboxError(RuntimeError):
-    """The sandbox itself could not be set up: a fault of the grader's machine, not the submission."""
+__all__ = ["Limits", "Mount", "RunResult", "Sandbox", "SandboxError", "protect", "read_output", "OUTPUT_STOP_FACTOR"]
+# The supervisor runs from its source text (python3 -c), so that bwrap need not see this folder.
+_SUPERVISOR = (Path(__file__).resolve().parent / "sandbox_supervisor.py").read_text()
 
 
 @dataclass(frozen=True)
@@ -115,13 +108,6 @@ class RunResult:
         return "completed normally"
 
 
-def _size(count: int) -> str:
-    for unit, shift in (("GiB", 30), ("MiB", 20), ("KiB", 10)):
-        if count >= 1 << shift:
-            return f"{count / (1 << shift):g} {unit}"
-    return f"{count} bytes"
-
-
 def _describe_limit(hit: str) -> str:
     kind, _, amount = hit.partition(" ")
     if hit.startswith("wall time"):
@@ -149,239 +135,6 @@ def _signal_meaning(name: str) -> str:
         return signal.strsignal(signal.Signals[name]) or name
     except (KeyError, ValueError):
         return name
-
-
-# ---- The supervisor: the first process inside the sandbox --------------------------------
-# It forks the program with the limits set, reports how the program ended through a pipe
-# (bwrap's own exit status cannot tell "killed by signal 11" from "exit 139"), and, being a
-# child subreaper, inherits every orphan the program leaves and kills it before it exits.
-# Around bwrap a second one (no pipe, no limits) reaps what bwrap leaves: its namespace's
-# init outlives the bwrap process we wait for, and the machine's init may never reap it.
-_SUPERVISOR = r"""
-import os, signal, sys, time
-status_fd, limits, argv = int(sys.argv[1]), sys.argv[2], sys.argv[3:]
-if status_fd >= 0: os.set_inheritable(status_fd, False)
-def say(text):
-    try:
-        if status_fd >= 0: os.write(status_fd, (text + "\n").encode())
-    except OSError: pass
-try:
-    import ctypes
-    prctl = ctypes.CDLL(None, use_errno=True).prctl
-    prctl(36, 1, 0, 0, 0)                       # PR_SET_CHILD_SUBREAPER
-    prctl(1, int(signal.SIGTERM), 0, 0, 0)      # PR_SET_PDEATHSIG: the grader died
-except Exception:
-    prctl = None
-pid = os.fork()
-if pid == 0:
-    try:
-        import resource
-        for item in filter(None, limits.split(",")):
-            which, soft, hard = (int(x) for x in item.split(":"))
-            old = resource.getrlimit(which)[1]
-            if old != resource.RLIM_INFINITY:
-                soft, hard = min(soft, old), min(hard, old)
-            resource.setrlimit(which, (soft, hard))
-        for s in (signal.SIGPIPE, signal.SIGXFSZ, signal.SIGXCPU, signal.SIGTERM, signal.SIGINT):
-            signal.signal(s, signal.SIG_DFL)        # Python ignores some; exec keeps ignored ones
-        if prctl: prctl(1, int(signal.SIGKILL), 0, 0, 0)
-        os.execvp(argv[0], argv)
-    except BaseException as error:
-        say("exec-error " + str(getattr(error, "strerror", None) or error))
-        os._exit(127)
-say("started %d" % pid)
-def stop(signum, frame):
-    try: os.kill(pid, signal.SIGKILL)
-    except OSError: pass
-signal.signal(signal.SIGTERM, stop)
-while True:
-    try: done, status = os.waitpid(-1, 0)
-    except ChildProcessError: break
-    if done == pid:
-        say("exit %d" % os.waitstatus_to_exitcode(status))
-        break
-def children():
-    found = []
-    for name in os.listdir("/proc"):
-        if name.isdigit():
-            try:
-                with open("/proc/%s/stat" % name, "rb") as f: text = f.read()
-            except OSError: continue
-            if int(text[text.rindex(b")") + 2:].split()[1]) == os.getpid(): found.append(int(name))
-    return found
-while True:
-    kids = children()
-    for kid in kids:
-        try: os.kill(kid, signal.SIGKILL)
-        except OSError: pass
-    try:
-        done, _ = os.waitpid(-1, 0 if kids else os.WNOHANG)
-        while done: done, _ = os.waitpid(-1, os.WNOHANG)
-    except ChildProcessError: break
-    if not kids: time.sleep(0.01)
-import resource  # bwrap's own exit status carries no usage of the tree: report it here
-usage = resource.getrusage(resource.RUSAGE_CHILDREN)
-say("usage %f %d" % (usage.ru_utime + usage.ru_stime, usage.ru_maxrss))
-"""
-
-
-# ---- Users, slots and files (root only) --------------------------------------------------
-@dataclass
-class _Slot:
-    name: str
-    uid: int
-    gid: int
-    lock_fd: int
-
-
-def _lock_dir() -> Path:
-    for directory in _LOCK_DIRS:
-        try:
-            directory.mkdir(mode=0o700, exist_ok=True)
-            info = directory.lstat()
-        except OSError:
-            continue
-        if stat.S_ISDIR(info.st_mode) and info.st_uid == 0 and not info.st_mode & 0o022:
-            return directory
-    raise SandboxError(f"no root-only directory for the sandbox's locks among {', '.join(map(str, _LOCK_DIRS))}")
-
-
-def _ensure_user(index: int, locks: Path) -> tuple[str, int, int]:
-    """The unprivileged user of slot `index`, created if missing; a bare uid if useradd fails."""
-    name = _USER_NAME if index == 0 else f"{_USER_NAME}{index}"
-    lock = os.open(locks / "useradd.lock", os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW | os.O_CLOEXEC, 0o600)
-    try:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        try:
-            entry = pwd.getpwnam(name)
-        except KeyError:
-            useradd = shutil.which("useradd") or shutil.which("useradd", path="/usr/sbin:/sbin")
-            if useradd:
-                subprocess.run([useradd, "--system", "--no-create-home", "--home-dir", "/nonexistent",
-                                "--shell", "/usr/sbin/nologin", "--user-group", name], capture_output=True)
-            try:
-                entry = pwd.getpwnam(name)
-            except KeyError:
-                uid = 64000 + index  # as IOI's isolate does: an id no account uses
-                for taken in (pwd.getpwuid, grp.getgrgid):
-                    try:
-                        taken(uid)
-                        raise SandboxError(f"cannot create user {name}, and uid/gid {uid} is taken")
-                    except KeyError:
-                        pass
-                return f"uid {uid}", uid, uid
-        if entry.pw_uid == 0:
-            raise SandboxError(f"user {name} is root")
-        return name, entry.pw_uid, entry.pw_gid
-    finally:
-        os.close(lock)
-
-
-def _acquire_slot() -> _Slot:
-    locks = _lock_dir()
-    for index in range(256):
-        fd = os.open(locks / f"slot-{index}.lock", os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW | os.O_CLOEXEC, 0o600)
-        try:
-            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            os.close(fd)
-            continue
-        try:
-            name, uid, gid = _ensure_user(index, locks)
-        except BaseException:
-            os.close(fd)
-            raise
-        slot = _Slot(name, uid, gid, fd)
-        _kill_user(uid)  # what a crashed grader left behind
-        _remove_user_temporaries(uid)
-        return slot
-    raise SandboxError("all 256 sandbox slots are in use")
-
-
-def _processes_of(uid: int) -> list[int]:
-    found = []
-    for name in os.listdir("/proc"):
-        if name.isdigit():
-            try:
-                if os.stat(f"/proc/{name}").st_uid == uid and b") Z " not in Path(f"/proc/{name}/stat").read_bytes():
-                    found.append(int(name))  # a zombie is dead already, waiting for its parent
-            except OSError:
-                pass
-    return found
-
-
-def _kill_user(uid: int) -> None:
-    """SIGKILL every process of `uid` (pidfds, so a recycled pid is never hit)."""
-    for _ in range(200):
-        pids = _processes_of(uid)
-        if not pids:
-            return
-        for pid in pids:
-            try:
-                pidfd = os.pidfd_open(pid)
-            except OSError:
-                continue
-            try:
-                if os.stat(f"/proc/{pid}").st_uid == uid:
-                    signal.pidfd_send_signal(pidfd, signal.SIGKILL)
-            except OSError:
-                pass
-            finally:
-                os.close(pidfd)
-        time.sleep(0.005)
-
-
-def _remove_user_temporaries(uid: int) -> None:
-    for directory in ("/tmp", "/var/tmp", "/dev/shm"):
-        try:
-            entries = list(os.scandir(directory))
-        except OSError:
-            continue
-        for entry in entries:
-            try:
-                if entry.stat(follow_symlinks=False).st_uid != uid:
-                    continue
-                if entry.is_dir(follow_symlinks=False):
-                    shutil.rmtree(entry.path, ignore_errors=True)  # fd-based: follows no link
-                else:
-                    os.unlink(entry.path)
-            except OSError:
-                pass
-
-
-def _give(path: Path, uid: int, gid: int) -> None:
-    """chown -R without following links, skipping hard links (they may name a file not ours)."""
-    os.chown(path, uid, gid, follow_symlinks=False)
-    os.chmod(path, 0o700)
-    for _, dirs, files, dir_fd in os.fwalk(path, follow_symlinks=False):
-        for name in dirs + files:
-            try:
-                info = os.stat(name, dir_fd=dir_fd, follow_symlinks=False)
-                if info.st_uid == uid or (not stat.S_ISDIR(info.st_mode) and info.st_nlink > 1):
-                    continue
-                os.chown(name, uid, gid, dir_fd=dir_fd, follow_symlinks=False)
-            except OSError:
-                pass
-
-
-def _unreachable(path: Path, uid: int, gid: int, write: bool = False) -> str | None:
-    """Why `uid` could not reach `path` through its parents (None: it can)."""
-    def allows(info: os.stat_result, bits: int) -> bool:
-        if info.st_uid == uid:
-            return info.st_mode & (bits << 6) == bits << 6
-        if info.st_gid == gid:
-            return info.st_mode & (bits << 3) == bits << 3
-        return info.st_mode & bits == bits
-    path = Path(os.path.abspath(path))
-    for parent in reversed(path.parents):
-        info = parent.stat()
-        if not allows(info, 1):
-            return f"{parent} (mode {stat.S_IMODE(info.st_mode):04o}) is not searchable by uid {uid}"
-    info = path.stat()
-    needed = (2 if write else 4) | (1 if stat.S_ISDIR(info.st_mode) else 0)
-    if info.st_uid != uid and not allows(info, needed):
-        return f"{path} (mode {stat.S_IMODE(info.st_mode):04o}) is not {'writable' if write else 'readable'} by uid {uid}"
-    return None
 
 
 def protect(path: Path) -> Path:
@@ -424,7 +177,7 @@ def read_output(scratch: Path, relative: str | os.PathLike, max_bytes: int = 1 <
         if not stat.S_ISREG(info.st_mode) or info.st_nlink != 1:
             raise SandboxError(f"{relative} is not a plain file of its own (a link, a device or a pipe)")
         if info.st_size > max_bytes:
-            raise SandboxError(f"{relative} is {_size(info.st_size)}, more than {_size(max_bytes)}")
+            raise SandboxError(f"{relative} is {size_text(info.st_size)}, more than {size_text(max_bytes)}")
         return file.read(max_bytes + 1)[:max_bytes]
 
 
@@ -489,9 +242,9 @@ class Sandbox:
             root = os.geteuid() == 0
             if self.mode == "user" and not root:
                 raise SandboxError("mode 'user' needs the grader to run as root (it switches to an unprivileged user)")
-            if root and self.mode != "none":
-                self._slot = _acquire_slot()
-                self._finalizer = weakref.finalize(self, _release, self._slot)
+            if root and self.mode != "none" and not self._slot:  # kept if the setup below fails
+                self._slot = acquire_slot()
+                self._finalizer = weakref.finalize(self, release_slot, self._slot)
             self.scratch.mkdir(parents=True, exist_ok=True)
             self._prepare_scratch()
             if self.mode in ("auto", "bubblewrap"):
@@ -545,8 +298,8 @@ class Sandbox:
             if not path.exists():
                 raise SandboxError(f"{path} does not exist (a mount of the sandbox)")
             if writable:
-                _give(path, uid, gid)
-            problem = _unreachable(path, uid, gid, write=writable)
+                give(path, uid, gid)
+            problem = unreachable(path, uid, gid, write=writable)
             if problem:
                 raise SandboxError(f"the sandbox's user {self._slot.name} cannot reach {path}: {problem}")
 
@@ -653,7 +406,7 @@ class Sandbox:
                 self._active -= 1
                 last = self._active == 0
             if last and self._slot:
-                _kill_user(self._slot.uid)  # whatever escaped its supervisor
+                kill_user(self._slot.uid)  # whatever escaped its supervisor
 
     def _run(self, argv, cwd, limits, env, stdin) -> RunResult:
         status_read, status_write = os.pipe()
@@ -682,15 +435,15 @@ class Sandbox:
             if owned_stdin:
                 owned_stdin.close()
         try:
-            outcome = _Watch(process, limits, self._kind == "bubblewrap").watch(start)
+            outcome = Watch(process, limits).watch(start)
         except BaseException:
-            _kill_now(process)
+            kill_now(process)
             raise
         finally:
-            report = _read_all(status_read)
+            report = read_all(status_read)
         return self._result(outcome, report, limits)
 
-    def _result(self, outcome: _Outcome, report: str, limits: Limits) -> RunResult:
+    def _result(self, outcome: Outcome, report: str, limits: Limits) -> RunResult:
         lines = report.splitlines()
         exec_error = next((line[len("exec-error "):] for line in lines if line.startswith("exec-error ")), None)
         ended = next((int(line.split()[1]) for line in lines if line.startswith("exit ")), None)
@@ -703,7 +456,7 @@ class Sandbox:
                                f"{outcome.stderr.strip()[-2000:] or f'status {outcome.status}'}")
         if ended is None:  # the supervisor itself was killed (by us on a limit, or by the program)
             ended = -signal.SIGKILL
-        returncode, signal_name = (ended, None) if ended >= 0 else (None, _signal_name(-ended))
+        returncode, signal_name = (ended, None) if ended >= 0 else (None, signal_text(-ended))
         if exec_error:
             returncode = 127
         hits = list(outcome.stopped_by)
@@ -715,9 +468,9 @@ class Sandbox:
                     "CPU time limit exceeded" in text:
                 hits.append(f"cpu time {limits.cpu_seconds:g} s")
             if re.search(r"bad_alloc|MemoryError|Cannot allocate memory|out of memory|memory exhausted", text):
-                hits.append(f"memory {_size(limits.memory_bytes)}")
+                hits.append(f"memory {size_text(limits.memory_bytes)}")
             if signal_name == "SIGXFSZ" or "File size limit exceeded" in text or "File too large" in text:
-                hits.append(f"file size {_size(limits.file_bytes)}")
+                hits.append(f"file size {size_text(limits.file_bytes)}")
         if failed and self._counts_processes() and re.search(r"(fork|clone|spawn|thread).*Resource temporarily unavailable",
                                                       text, re.I):
             hits.append(f"processes {limits.processes}")
@@ -725,145 +478,3 @@ class Sandbox:
                          stderr=outcome.stderr, output_truncated=outcome.truncated, wall_seconds=outcome.wall,
                          cpu_seconds=outcome.cpu, isolation=self.isolation, max_rss_bytes=outcome.max_rss,
                          exec_error=exec_error)
-
-
-def _release(slot: _Slot) -> None:
-    _kill_user(slot.uid)
-    _remove_user_temporaries(slot.uid)
-    os.close(slot.lock_fd)
-
-
-def _signal_name(number: int) -> str:
-    try:
-        return signal.Signals(number).name
-    except ValueError:
-        return f"signal {number}"
-
-
-def _read_all(fd: int) -> str:
-    os.set_blocking(fd, False)
-    chunks = []
-    try:
-        while chunk := os.read(fd, 65536):
-            chunks.append(chunk)
-    except BlockingIOError:
-        pass
-    finally:
-        os.close(fd)
-    return b"".join(chunks).decode(errors="replace")
-
-
-def _kill_now(process: subprocess.Popen) -> None:
-    for target in (lambda: os.killpg(process.pid, signal.SIGKILL), lambda: process.kill()):
-        try:
-            target()
-        except OSError:
-            pass
-
-
-@dataclass
-class _Outcome:
-    stdout: str = ""
-    stderr: str = ""
-    truncated: bool = False
-    stopped_by: list[str] = field(default_factory=list)
-    status: int = 0
-    wall: float = 0.0
-    cpu: float = 0.0
-    max_rss: int = 0
-
-
-class _Stream:
-    """The head of a stream (within the shared budget) and its last _TAIL_BYTES."""
-
-    def __init__(self):
-        self.head, self.tail, self.dropped = bytearray(), bytearray(), 0
-
-    def add(self, data: bytes, budget: int) -> int:
-        taken = data[:budget]
-        self.head += taken
-        self.tail += data[len(taken):]
-        if len(self.tail) > _TAIL_BYTES:
-            self.dropped += len(self.tail) - _TAIL_BYTES
-            del self.tail[:-_TAIL_BYTES]
-        return len(taken)
-
-    def text(self, limit: int) -> str:
-        gap = f"\n{_MARK} {self.dropped} bytes of output not kept (limit {_size(limit)})\n" if self.dropped else ""
-        return (bytes(self.head) + gap.encode() + bytes(self.tail)).decode("utf-8", errors="replace")
-
-
-class _Watch:
-    """Reads a running sandbox's output, enforces wall time and output size, reaps it."""
-
-    def __init__(self, process: subprocess.Popen, limits: Limits, bubblewrap: bool):
-        self.process, self.limits, self.bubblewrap = process, limits, bubblewrap
-        self.streams = {process.stdout.fileno(): _Stream(), process.stderr.fileno(): _Stream()}
-        self.budget = limits.output_bytes
-        self.printed = 0
-        self.outcome = _Outcome()
-        self.kill_sent = None
-
-    def stop(self, reason: str) -> None:
-        if self.kill_sent is None:
-            self.outcome.stopped_by.append(reason)
-            self.kill_sent = time.monotonic()
-            try:  # the supervisor kills its tree (bwrap: the namespace dies with bwrap)
-                self.process.send_signal(signal.SIGTERM)
-            except OSError:
-                pass
-
-    def watch(self, start: float) -> _Outcome:
-        selector = selectors.DefaultSelector()
-        for pipe in (self.process.stdout, self.process.stderr):
-            os.set_blocking(pipe.fileno(), False)
-            selector.register(pipe.fileno(), selectors.EVENT_READ)
-        deadline, exited, drain_until = start + self.limits.wall_seconds, False, 0.0
-        stop_at = OUTPUT_STOP_FACTOR * self.limits.output_bytes
-        while True:
-            now = time.monotonic()
-            if exited and (not selector.get_map() or now > drain_until):
-                break  # done; or an escaped process still holds the pipes
-            if not selector.get_map():
-                time.sleep(0.05)  # it closed both pipes but runs on
-            for key, _ in selector.select(timeout=0.05) if selector.get_map() else []:
-                try:
-                    data = os.read(key.fd, 1 << 16)
-                except BlockingIOError:
-                    continue
-                if not data:
-                    selector.unregister(key.fd)
-                    continue
-                self.budget -= self.streams[key.fd].add(data, self.budget)
-                self.printed += len(data)
-                if self.printed > stop_at:
-                    self.stop(f"output {_size(self.limits.output_bytes)}")
-            if not exited:
-                now = time.monotonic()
-                exited = self._reap()
-                if exited:
-                    drain_until = now + 1.0
-                elif now > deadline:
-                    self.stop(f"wall time {self.limits.wall_seconds:g} s")
-                elif self.kill_sent and now > self.kill_sent + 1.0:
-                    _kill_now(self.process)  # the supervisor did not finish within a second
-                    if now > self.kill_sent + 30.0:
-                        raise SandboxError(f"process {self.process.pid} survived SIGKILL for 30 s")
-        selector.close()
-        self.outcome.wall = time.monotonic() - start
-        self.outcome.stdout = self.streams[self.process.stdout.fileno()].text(self.limits.output_bytes)
-        self.outcome.stderr = self.streams[self.process.stderr.fileno()].text(self.limits.output_bytes)
-        self.outcome.truncated = any(s.dropped for s in self.streams.values()) or self.printed > stop_at
-        self.process.stdout.close()
-        self.process.stderr.close()
-        return self.outcome
-
-    def _reap(self) -> bool:
-        pid, status, usage = os.wait4(self.process.pid, os.WNOHANG)
-        if not pid:
-            return False
-        self.process.returncode = os.waitstatus_to_exitcode(status)  # so Popen never waits itself
-        self.outcome.status = self.process.returncode
-        self.outcome.cpu = usage.ru_utime + usage.ru_stime
-        self.outcome.max_rss = usage.ru_maxrss * 1024
-        return True

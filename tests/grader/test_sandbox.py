@@ -263,7 +263,7 @@ class DescribeTests(unittest.TestCase):
 if __name__ == "__main__":
     if "--work" in sys.argv:
         index = sys.argv.index("--work")
-        WORK = sys.argv[index + 1]
+        WORK = os.path.abspath(sys.argv[index + 1])
         os.makedirs(WORK, exist_ok=True)
         del sys.argv[index:index + 2]
     outcome = unittest.main(exit=False).result

@@ -1,0 +1,196 @@
+"""The sandbox's unprivileged users (where the grader runs as root) and what they may touch.
+
+Each live Sandbox holds a slot: a lock file under a root-only directory, and the user of
+that slot ("caustic-grader", "caustic-grader1", ...), created with useradd when missing (a
+bare uid from 64000 on where useradd is not there, as IOI's isolate does). So two
+submissions graded at once never share a user, and killing "every process of the user"
+after a run hits that submission only. The slot locks (flock) hold across grader processes
+too (--jobs, several graders on one machine), and die with the process that held them.
+"""
+from __future__ import annotations
+
+import fcntl
+import grp
+import os
+import pwd
+import shutil
+import signal
+import stat
+import subprocess
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+USER_NAME = "caustic-grader"
+LOCK_DIRS = (Path("/run/caustic-sandbox"), Path("/var/lib/caustic-sandbox"))
+
+
+class SandboxError(RuntimeError):
+    """The sandbox itself could not be set up: a fault of the grader's machine, not the submission."""
+
+
+@dataclass
+class Slot:
+    name: str
+    uid: int
+    gid: int
+    lock_fd: int
+
+
+def lock_dir() -> Path:
+    for directory in LOCK_DIRS:
+        try:
+            directory.mkdir(mode=0o700, exist_ok=True)
+            info = directory.lstat()
+        except OSError:
+            continue
+        if stat.S_ISDIR(info.st_mode) and info.st_uid == 0 and not info.st_mode & 0o022:
+            return directory
+    raise SandboxError(f"no root-only directory for the sandbox's locks among {', '.join(map(str, LOCK_DIRS))}")
+
+
+def ensure_user(index: int, locks: Path) -> tuple[str, int, int]:
+    """The unprivileged user of slot `index`, created if missing; a bare uid if useradd fails."""
+    name = USER_NAME if index == 0 else f"{USER_NAME}{index}"
+    lock = os.open(locks / "useradd.lock", os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW | os.O_CLOEXEC, 0o600)
+    try:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        try:
+            entry = pwd.getpwnam(name)
+        except KeyError:
+            useradd = shutil.which("useradd") or shutil.which("useradd", path="/usr/sbin:/sbin")
+            if useradd:
+                subprocess.run([useradd, "--system", "--no-create-home", "--home-dir", "/nonexistent",
+                                "--shell", "/usr/sbin/nologin", "--user-group", name], capture_output=True)
+            try:
+                entry = pwd.getpwnam(name)
+            except KeyError:
+                uid = 64000 + index  # as IOI's isolate does: an id no account uses
+                for taken in (pwd.getpwuid, grp.getgrgid):
+                    try:
+                        taken(uid)
+                        raise SandboxError(f"cannot create user {name}, and uid/gid {uid} is taken")
+                    except KeyError:
+                        pass
+                return f"uid {uid}", uid, uid
+        if entry.pw_uid == 0:
+            raise SandboxError(f"user {name} is root")
+        return name, entry.pw_uid, entry.pw_gid
+    finally:
+        os.close(lock)
+
+
+def acquire_slot() -> Slot:
+    locks = lock_dir()
+    for index in range(256):
+        fd = os.open(locks / f"slot-{index}.lock", os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW | os.O_CLOEXEC, 0o600)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            os.close(fd)
+            continue
+        try:
+            name, uid, gid = ensure_user(index, locks)
+        except BaseException:
+            os.close(fd)
+            raise
+        slot = Slot(name, uid, gid, fd)
+        kill_user(uid)  # what a crashed grader left behind
+        remove_user_temporaries(uid)
+        return slot
+    raise SandboxError("all 256 sandbox slots are in use")
+
+
+def processes_of(uid: int) -> list[int]:
+    found = []
+    for name in os.listdir("/proc"):
+        if name.isdigit():
+            try:
+                if os.stat(f"/proc/{name}").st_uid == uid and b") Z " not in Path(f"/proc/{name}/stat").read_bytes():
+                    found.append(int(name))  # a zombie is dead already, waiting for its parent
+            except OSError:
+                pass
+    return found
+
+
+def kill_user(uid: int) -> None:
+    """SIGKILL every process of `uid` (pidfds, so a recycled pid is never hit)."""
+    for _ in range(200):
+        pids = processes_of(uid)
+        if not pids:
+            return
+        for pid in pids:
+            try:
+                pidfd = os.pidfd_open(pid)
+            except OSError:
+                continue
+            try:
+                if os.stat(f"/proc/{pid}").st_uid == uid:
+                    signal.pidfd_send_signal(pidfd, signal.SIGKILL)
+            except OSError:
+                pass
+            finally:
+                os.close(pidfd)
+        time.sleep(0.005)
+
+
+def remove_user_temporaries(uid: int) -> None:
+    for directory in ("/tmp", "/var/tmp", "/dev/shm"):
+        try:
+            entries = list(os.scandir(directory))
+        except OSError:
+            continue
+        for entry in entries:
+            try:
+                if entry.stat(follow_symlinks=False).st_uid != uid:
+                    continue
+                if entry.is_dir(follow_symlinks=False):
+                    shutil.rmtree(entry.path, ignore_errors=True)  # fd-based: follows no link
+                else:
+                    os.unlink(entry.path)
+            except OSError:
+                pass
+
+
+def give(path: Path, uid: int, gid: int) -> None:
+    """chown -R without following links, skipping hard links (they may name a file not ours)."""
+    os.chown(path, uid, gid, follow_symlinks=False)
+    os.chmod(path, 0o700)
+    for _, dirs, files, dir_fd in os.fwalk(path, follow_symlinks=False):
+        for name in dirs + files:
+            try:
+                info = os.stat(name, dir_fd=dir_fd, follow_symlinks=False)
+                if info.st_uid == uid or (not stat.S_ISDIR(info.st_mode) and info.st_nlink > 1):
+                    continue
+                os.chown(name, uid, gid, dir_fd=dir_fd, follow_symlinks=False)
+            except OSError:
+                pass
+
+
+def unreachable(path: Path, uid: int, gid: int, write: bool = False) -> str | None:
+    """Why `uid` could not reach `path` through its parents (None: it can)."""
+    def allows(info: os.stat_result, bits: int) -> bool:
+        if info.st_uid == uid:
+            return info.st_mode & (bits << 6) == bits << 6
+        if info.st_gid == gid:
+            return info.st_mode & (bits << 3) == bits << 3
+        return info.st_mode & bits == bits
+    path = Path(os.path.abspath(path))
+    for parent in reversed(path.parents):
+        info = parent.stat()
+        if not allows(info, 1):
+            return f"{parent} (mode {stat.S_IMODE(info.st_mode):04o}) is not searchable by uid {uid}"
+    info = path.stat()
+    needed = (2 if write else 4) | (1 if stat.S_ISDIR(info.st_mode) else 0)
+    if info.st_uid != uid and not allows(info, needed):
+        return f"{path} (mode {stat.S_IMODE(info.st_mode):04o}) is not {'writable' if write else 'readable'} by uid {uid}"
+    return None
+
+
+
+
+def release_slot(slot: Slot) -> None:
+    """Kill what the slot's user still runs, delete its temporaries, free the slot."""
+    kill_user(slot.uid)
+    remove_user_temporaries(slot.uid)
+    os.close(slot.lock_fd)
