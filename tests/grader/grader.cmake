@@ -12,6 +12,7 @@ file(GENERATE OUTPUT "${caustic_grading_dir}/toolchain.json" CONTENT "{
   \"referenceDir\": \"${PROJECT_SOURCE_DIR}/reference\",
   \"twoCallMaterial\": \"${PROJECT_SOURCE_DIR}/tests/alternatives/two-call-lights/material.cpp\",
   \"coreTargets\": \"${caustic_grading_dir}/caustic-core-targets.cmake\",
+  \"coreLibrary\": \"$<TARGET_FILE:caustic_core>\",
   \"referenceObjects\": \"${caustic_grading_dir}/reference-objects.txt\",
   \"traceReference\": \"$<TARGET_FILE:trace-reference>\",
   \"traceSkeleton\": \"$<TARGET_FILE:trace>\",

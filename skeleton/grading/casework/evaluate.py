@@ -1,0 +1,110 @@
+"""From a test case's data to its verdict and the words a student reads.
+
+The inputs are data only: how the render ended (exit status, limits hit, its stderr) and
+compare-images' comparison.json, computed by the grader's own program. Nothing the
+submission prints or writes into its image header can turn a failure into a pass: the
+header is read only to explain a failure ("not implemented", bad samples).
+"""
+from __future__ import annotations
+
+import dataclasses
+import json
+import pathlib
+import subprocess
+
+STATUS_PASSED, STATUS_FAILED = "passed", "failed"
+
+
+@dataclasses.dataclass
+class Verdict:
+    passed: bool
+    kind: str  # "passed", "wrong", "not implemented", "refused", "crashed", "not built"
+    summary: str  # one line
+    details: list  # more lines
+    statistics: dict  # for extra_data: threshold, counts, regions, worst tests
+
+
+def _percent(ratio: float) -> str:
+    if ratio <= 0:
+        return "black where the reference is not"
+    change = (ratio - 1.0) * 100.0
+    return f"{abs(change):.1f}% too {'bright' if change > 0 else 'dark'}" if abs(change) >= 0.05 else "right"
+
+
+def _row_text(row: dict) -> str:
+    where = row["area"] if row["kind"] != "block" else f"{row['area']} (pixels {row['rect'][0]}-{row['rect'][2] - 1}, " \
+                                                        f"{row['rect'][1]}-{row['rect'][3] - 1})"
+    return f"{where}, {row['channel']}: {_percent(row['ratio'])} (yours {row['submission']:.4g}, reference " \
+           f"{row['reference']:.4g}, z = {row['z']:+.1f})"
+
+
+def not_implemented_tasks(header: dict) -> list[str]:
+    return str(header.get("notImplemented", "")).split()
+
+
+def run_compare(compare_images: str, stats: pathlib.Path, reference_exr: pathlib.Path, image: pathlib.Path,
+                units: int, alpha: float, scale: float, out: pathlib.Path) -> dict:
+    """The grader's own comparison (never the submission's process)."""
+    argv = [compare_images, "test", "--reference", str(stats), "--units", str(units), "--image", str(image),
+            "--out", str(out), "--alpha", repr(alpha), "--threshold-scale", repr(scale),
+            "--reference-image", str(reference_exr)]
+    result = subprocess.run(argv, capture_output=True, text=True, timeout=300)
+    if result.returncode != 0:
+        raise RuntimeError(f"compare-images failed (exit {result.returncode}): {result.stderr.strip()}")
+    return json.loads((out / "comparison.json").read_text())
+
+
+def judge(comparison: dict, tasks: tuple, expected_spp: float) -> Verdict:
+    """The verdict of a rendered, compared image."""
+    header = comparison.get("header", {})
+    missing = [t for t in not_implemented_tasks(header) if t in tasks]
+    statistics = {key: comparison.get(key) for key in ("tests", "rejectedCount", "criticalZ", "familyAlpha",
+                                                       "thresholdScale", "submissionUnits")}
+    statistics["regions"] = comparison.get("regions", [])
+    statistics["worst"] = comparison.get("worst", [])[:5]
+    statistics["header"] = {k: header[k] for k in ("badSamples", "notImplemented", "spp", "buildId", "seed")
+                            if k in header}
+    if missing:
+        return Verdict(False, "not implemented",
+                       f"not implemented: {' '.join(missing)} still report 'not implemented' (their stubs are in "
+                       f"place); see handouts/assignment.md",
+                       ["Delete the task's reportNotImplemented(...) line once you have written it."], statistics)
+    if comparison.get("imageProblems"):
+        problems = comparison["imageProblems"]
+        return Verdict(False, "refused", f"the image was refused before any statistics: {problems[0]}",
+                       problems[1:], statistics)
+    if "spp" in header and abs(float(header["spp"]) - expected_spp) > 0.5:
+        return Verdict(False, "refused", f"the image says it has {header['spp']:g} samples per pixel; the grader "
+                       f"asked for {expected_spp:g}", [], statistics)
+    details = []
+    bad = float(header.get("badSamples", 0) or 0)
+    if bad > 0:
+        details.append(f"{bad:g} samples had NaN, infinite or negative radiance and were left out of your image "
+                       f"(trace warns about them; a correct solution has none).")
+    regions = [row for row in comparison.get("regions", []) if row["kind"] == "region"]
+    others = [t for t in not_implemented_tasks(header) if t not in tasks]
+    if others:
+        details.append(f"(stubs of other tasks were reached too: {' '.join(others)})")
+    if comparison["passed"]:
+        summary = (f"passed: none of {comparison['tests']} block, region and image tests rejected "
+                   f"(|z| > {comparison['criticalZ']:.2f})")
+        details += [_row_text(row) for row in regions if row["channel"] == "G"]
+        return Verdict(True, "passed", summary, details, statistics)
+    rejected = comparison.get("rejected", [])
+    summary = (f"FAILED: {comparison['rejectedCount']} of {comparison['tests']} tests rejected "
+               f"(|z| > {comparison['criticalZ']:.2f}): your image differs from the reference more than noise can "
+               f"explain")
+    named = [row for row in rejected if row["kind"] != "block"]
+    blocks = sorted((row for row in rejected if row["kind"] == "block"), key=lambda r: -abs(r["z"]))
+    details += ["Where: " + _row_text(row) for row in named]
+    details += ["Block: " + _row_text(row) for row in blocks[:6]]
+    if len(blocks) > 6:
+        details.append(f"... and {len(blocks) - 6} more rejected block tests (see the block map)")
+    directions = {row["ratio"] > 1 for row in rejected}
+    if len(directions) == 1:
+        details.append("Every rejected test is too " + ("bright" if True in directions else "dark") + ".")
+    return Verdict(False, "wrong", summary, details, statistics)
+
+
+def failed_run(kind: str, summary: str, details: list) -> Verdict:
+    return Verdict(False, kind, summary, details, {})

@@ -1,0 +1,82 @@
+"""report.html: one self-contained page a student can read offline, and the console table.
+
+Every picture is embedded (data: URIs), so the page works when mailed, zipped or opened
+from Gradescope's download. Small images are scaled up without smoothing, so a rejected
+block stays a sharp square.
+"""
+from __future__ import annotations
+
+import base64
+import html
+import pathlib
+
+PICTURES = (("submission.png", "your image"), ("reference.png", "reference"),
+            ("difference.png", "relative difference (red: yours brighter, blue: darker; full colour at 50%)"),
+            ("blocks.png", "block tests (colour: z up to the threshold; yellow frame: rejected)"))
+
+STYLE = """
+body { font-family: system-ui, sans-serif; margin: 2em auto; max-width: 72em; color: #222; }
+h1 { font-size: 1.5em; } h2 { font-size: 1.15em; margin-top: 2em; }
+table.summary { border-collapse: collapse; } table.summary td, table.summary th { padding: .25em .8em;
+  border-bottom: 1px solid #ddd; text-align: left; }
+.passed { color: #176a2c; } .failed { color: #b00020; } .muted { color: #666; }
+.case { border: 1px solid #ccc; border-radius: .4em; padding: .2em 1em 1em; margin: 1em 0; }
+figure { display: inline-block; margin: .4em; vertical-align: top; max-width: 17em; }
+figure img { width: 16em; height: auto; image-rendering: pixelated; border: 1px solid #999; }
+figcaption { font-size: .8em; color: #444; }
+pre { background: #f6f6f6; padding: .6em; overflow-x: auto; font-size: .85em; white-space: pre-wrap; }
+"""
+
+
+def _embedded(path: pathlib.Path) -> str | None:
+    if not path.is_file():
+        return None
+    return "data:image/png;base64," + base64.b64encode(path.read_bytes()).decode()
+
+
+def write_report(path: pathlib.Path, title: str, results: dict, case_dirs: dict):
+    """results: the Gradescope document; case_dirs: test name -> folder holding its pictures."""
+    e = html.escape
+    rows, sections = [], []
+    for number, test in enumerate(results["tests"]):
+        status = test["status"]
+        anchor = f"case-{number}"
+        rows.append(f"<tr><td><a href='#{anchor}'>{e(test['name'])}</a></td><td class='{status}'>{status}</td>"
+                    f"<td>{test['score']:g} / {test['max_score']:g}</td>"
+                    f"<td class='muted'>{test['extra_data'].get('seconds', '')}</td></tr>")
+        figures = []
+        folder = case_dirs.get(test["name"])
+        if folder:
+            for file, caption in PICTURES:
+                source = _embedded(pathlib.Path(folder) / file)
+                if source:
+                    figures.append(f"<figure><img src='{source}' alt='{e(caption)}'>"
+                                   f"<figcaption>{e(caption)}</figcaption></figure>")
+        sections.append(f"<div class='case' id='{anchor}'><h2>{e(test['name'])} "
+                        f"<span class='{status}'>{status}</span> ({test['score']:g} / {test['max_score']:g})</h2>"
+                        f"<pre>{e(test['output'])}</pre>{''.join(figures)}</div>")
+    extra = results.get("extra_data", {})
+    facts = "".join(f"<li>{e(str(k))}: {e(str(v))}</li>" for k, v in extra.items() if not isinstance(v, (dict, list)))
+    page = (f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>{e(title)}</title>"
+            f"<style>{STYLE}</style></head><body><h1>{e(title)}</h1>"
+            f"<p><strong>Score {results['score']:g} of {extra.get('max_score', 0):g}</strong></p>"
+            f"<pre>{e(results.get('output', ''))}</pre>"
+            f"<table class='summary'><tr><th>test case</th><th>verdict</th><th>points</th><th>seconds</th></tr>"
+            f"{''.join(rows)}</table>{''.join(sections)}<h2>How this was graded</h2><ul>{facts}</ul>"
+            f"<p class='muted'>Each image test compares your render with the reference, block by block and region "
+            f"by region, against the noise the reference itself shows at this sample count; the threshold keeps "
+            f"the chance that a correct solution fails anywhere in the assignment below the stated family-wise "
+            f"rate.</p></body></html>")
+    temporary = path.with_name(path.name + ".partial")
+    temporary.write_text(page)
+    temporary.replace(path)
+
+
+def console_table(results: dict) -> str:
+    lines = [f"{'test case':<72} {'verdict':<8} {'points':>11} {'s':>6}"]
+    for test in results["tests"]:
+        seconds = test["extra_data"].get("seconds", "")
+        lines.append(f"{test['name'][:72]:<72} {test['status']:<8} "
+                     f"{test['score']:>5g} / {test['max_score']:<3g} {seconds!s:>6}")
+    lines.append(f"{'total':<72} {'':<8} {results['score']:>5g} / {results['extra_data'].get('max_score', 0):<3g}")
+    return "\n".join(lines)

@@ -1,0 +1,206 @@
+"""Grades one submission: build it, render every test case with the right program, compare.
+
+The submission's code runs only inside the sandbox, in a scratch folder holding a copy of
+the scene; it sees no reference, no manifest, no other submission. Its image is copied out
+(never through a link it planted) and judged by the grader's own compare-images. After every
+test case results.json and report.html are rewritten, so a grader killed half way leaves
+valid files holding everything finished.
+"""
+from __future__ import annotations
+
+import json
+import pathlib
+import shutil
+import sys
+import tempfile
+import time
+
+from casework import evaluate, report
+from casework.progress import ProgressLine
+from casework.results import Results
+import references
+import submission_build
+from sandbox import Limits, Mount, Sandbox, read_output
+
+RENDER_OUTPUT_BYTES = 64 << 10
+RENDER_FILE_BYTES = 256 << 20
+RENDER_MEMORY_BYTES = 4 << 30
+
+
+def resolve_submission(name: str, toolchain: dict) -> pathlib.Path:
+    if name == "reference":
+        return pathlib.Path(toolchain["referenceDir"])
+    if name == "skeleton":
+        return pathlib.Path(toolchain["skeletonDir"]) / "student"
+    return pathlib.Path(name)
+
+
+def _build_output(build) -> tuple[bool, str]:
+    lines = []
+    if build.taken:
+        lines.append("Taken from your submission: " + ", ".join(build.taken))
+    if build.missing:
+        lines.append("Not in your submission (the skeleton's stubs are used): " + ", ".join(build.missing))
+    if build.ignored:
+        lines.append("Ignored (only the student files of skeleton/student-files.txt are used): " +
+                     ", ".join(build.ignored))
+    lines += build.notes + build.limit_messages
+    ok = "own" not in build.failed
+    if not ok:
+        lines.append("Your files do not compile or link with the framework; every test case below scores 0. "
+                     "The compiler said:\n" + build.failed["own"])
+    lines.append(f"Built in {build.seconds:.1f} s; submission code runs under: {build.isolation}.")
+    return ok, "\n".join(lines)
+
+
+def _render(program: pathlib.Path, case, seed: int, work: pathlib.Path, isolation: str, threads: int):
+    """Runs the submission's trace on the case's scene in the sandbox; returns (RunResult, image or None)."""
+    work.mkdir(parents=True)
+    shutil.copyfile(case.render.scene, work / "scene.ray")
+    shutil.copyfile(program, work / "trace")
+    (work / "trace").chmod(0o755)
+    limits = Limits(cpu_seconds=case.time_limit * max(1, threads), wall_seconds=case.time_limit,
+                    memory_bytes=RENDER_MEMORY_BYTES, output_bytes=RENDER_OUTPUT_BYTES, file_bytes=RENDER_FILE_BYTES)
+    argv = ["./trace", "scene.ray", "-o", "out/render.exr"] + case.render.trace_arguments(seed) + \
+        ["--threads", str(threads)]
+    (work / "out").mkdir()
+    with Sandbox([], scratch=work, mode=isolation) as sandbox:
+        result = sandbox.run(argv, cwd=work, limits=limits)
+    image, problem = None, None
+    try:
+        data = read_output(work, "out/render.exr", max_bytes=RENDER_FILE_BYTES)
+        image = work.parent / f"{work.name}.exr"
+        image.write_bytes(data)
+    except FileNotFoundError:
+        problem = "wrote no image (out/render.exr is missing)"
+    except Exception as error:  # a link, a device, a huge file: never read through it
+        problem = f"left an image the grader refuses to read: {error}"
+    return result, image, problem
+
+
+def _case_output(verdict, note: str | None, run) -> str:
+    lines = [verdict.summary] + verdict.details
+    if note:
+        lines.append("Note: " + note)
+    if run is not None and run.stderr.strip() and verdict.kind in ("crashed", "refused"):
+        lines.append("Your program's last words (stderr):\n" + run.stderr.strip()[-1500:])
+    return "\n".join(lines)
+
+
+def _blame_hints(manifest, cases_done: dict, results: Results, student):
+    """Adds to failed cases what the other cases tell about where the bug is."""
+    by_name = {test["name"]: test for test in results.tests}
+    failed_tasks = {task for case, kind in cases_done.items() if kind != "passed" and case.build == "task"
+                    for task in case.tasks}
+    for case, kind in cases_done.items():
+        test = by_name.get(case.title)
+        if test is None or kind == "passed":
+            continue
+        if case.build == "submission":
+            suspects = sorted(t for t in case.tasks if t in failed_tasks)
+            hint = (f"Per-task cases of {', '.join(suspects)} fail too: start there." if suspects else
+                    "Every per-task case of these tasks passes (each graded with the reference's other files), so "
+                    "look at how your files work together.")
+        else:
+            earlier = sorted({t for t in failed_tasks if t not in case.tasks and t < case.tasks[0] and
+                              set(student.group_of(t)) & set(student.group_of(case.tasks[0]))})
+            if not earlier:
+                continue
+            hint = (f"{', '.join(earlier)} fails too and lives in the same file "
+                    f"({', '.join(student.group_of(case.tasks[0]))}): fix it first, this case may follow.")
+        test["output"] += "\nHint: " + hint
+    results.write()
+
+
+def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathlib.Path, seed: int,
+                     arguments) -> dict:
+    start = time.monotonic()
+    out.mkdir(parents=True, exist_ok=True)
+    cases = [c for c in manifest.cases if not arguments.cases or c.id in arguments.cases]
+    locks = {c.render.id: references.verify(manifest, c.render) for c in cases}  # stale: stops before any work
+    submission = resolve_submission(submission_name, toolchain)
+    student = submission_build.StudentFiles.read(pathlib.Path(toolchain["skeletonDir"]))
+    results = Results(out / "results.json", gradescope=arguments.gradescope, extra={
+        "submission": str(submission_name), "gradingSeed": str(seed), "familyAlpha": manifest.family_alpha,
+        "caseAlpha": manifest.case_alpha(), "assignment": manifest.assignment})
+    case_dirs: dict = {}
+    progress = ProgressLine(len(cases) + 1, "test case", enabled=not arguments.quiet)
+
+    def save():
+        results.seconds = time.monotonic() - start
+        results.write()
+        report.write_report(out / "report.html", f"caustic grading report: {submission_name}", results.document(),
+                            case_dirs)
+
+    scratch = pathlib.Path(tempfile.mkdtemp(prefix="caustic-grade-"))
+    try:
+        progress.update(0, "building")
+        build = None
+        if not submission.is_dir():
+            reason = (f"the submission folder {submission} does not exist" if not submission.exists() else
+                      f"the submission {submission} is not a folder")
+            results.add("Build: your files compile with the framework", 0, 0, False, reason +
+                        "; nothing could be graded.", "visible", {"kind": "not built"})
+        else:
+            build = submission_build.build_submission(toolchain, submission, scratch / "build",
+                                                      isolation=arguments.isolation)
+            results.extra["isolation"] = build.isolation
+            ok, text = _build_output(build)
+            if not build.taken:
+                text = "Your submission holds none of the student files.\n" + text
+            results.add("Build: your files compile with the framework", 0, 0, ok, text, "visible",
+                        {"kind": "build", "seconds": round(build.seconds, 1), "failed": sorted(build.failed)})
+        save()
+        threads = 1 if getattr(arguments, "jobs", 1) > 1 else 0
+        cases_done = {}
+        for index, case in enumerate(cases):
+            progress.update(index + 1, case.id)
+            case_start = time.monotonic()
+            case_dir = out / "cases" / case.id
+            shutil.rmtree(case_dir, ignore_errors=True)
+            case_dir.mkdir(parents=True)
+            case_seed = manifest.case_seed(seed, case)
+            extra = {"seed": str(case_seed), "render": case.render.id, "tasks": list(case.tasks)}
+            group = tuple(sorted({f for t in case.tasks for f in student.group_of(t)},
+                                 key=student.files.index)) if case.build == "task" else None
+            program, note = build.program_for(group) if build else (None, None)
+            run = None
+            if program is None:
+                reason = "the submission folder is missing" if build is None else \
+                    "your files do not compile (see the Build test)"
+                verdict = evaluate.failed_run("not built", f"not graded: {reason}", [])
+            else:
+                run, image, problem = _render(program, case, case_seed, scratch / "runs" / case.id,
+                                              arguments.isolation, threads)
+                (case_dir / "trace.log").write_text(run.stdout + run.stderr)
+                if not run.ok or image is None:
+                    what = run.describe() if not run.ok else f"exited normally but {problem}"
+                    verdict = evaluate.failed_run("crashed", f"your program {what}", [])
+                else:
+                    shutil.move(str(image), case_dir / "render.exr")
+                    exr, stats = references.files_of(manifest, case.render)
+                    comparison = evaluate.run_compare(toolchain["compareImages"], stats, exr, case_dir / "render.exr",
+                                                      case.render.units, manifest.case_alpha(),
+                                                      references.threshold_scale(locks[case.render.id]), case_dir)
+                    expected_spp = case.render.spp * case.render.passes
+                    verdict = evaluate.judge(comparison, case.tasks, expected_spp)
+            extra.update(kind=verdict.kind, seconds=round(time.monotonic() - case_start, 2),
+                         statistics=verdict.statistics)
+            if run is not None:
+                extra["run"] = {"wall": round(run.wall_seconds, 2), "cpu": round(run.cpu_seconds, 2),
+                                "limits": run.limits_hit, "isolation": run.isolation}
+            case_dirs[case.title] = case_dir
+            results.add(case.title, case.points if verdict.passed else 0.0, case.points, verdict.passed,
+                        _case_output(verdict, note, run), case.visibility, extra)
+            cases_done[case] = verdict.kind
+            save()
+        _blame_hints(manifest, cases_done, results, student)
+        save()
+    finally:
+        progress.finish()
+        shutil.rmtree(scratch, ignore_errors=True)
+    document = results.document()
+    if not arguments.quiet:
+        print(report.console_table(document))
+        print(f"results: {out / 'results.json'}\nreport:  {out / 'report.html'}")
+    return {"score": results.score, "max_score": results.max_score, "document": document}

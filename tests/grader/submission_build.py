@@ -1,0 +1,282 @@
+"""Builds one submission's trace programs: its own, and one per task over the reference.
+
+Per-task grading must not cascade: a wrong A1.1 must cost A1.1's points only. So for every
+group of student files (the files of one task, from skeleton/student-files.txt) the build
+makes a program with the submission's files of that group and the reference's files for
+everything else; plus the submission's own program (all its files) for the end-to-end
+cases. Framework objects and the reference's objects come prebuilt from the grader's build
+(tests/grader/grader.cmake), so each submission compiles only its own files (twice: against
+its own lights.h and against the reference's) and the reference's files that include its
+lights.h (for the A1.2 program), and links small programs.
+
+The build runs in phases, each in the sandbox, each seeing only what it needs:
+  1. "own": the submission's files (missing ones from the skeleton) and the framework;
+  2. "mixed": the submission's .cpp files again, now beside the reference's lights.h;
+  3. "lights": the reference's .cpp files compiled against the submission's lights.h, and
+     every link. No phase that compiles submission source can read the reference's sources.
+Where the A1.2 program cannot be built (a submission that kept the original two-call Light
+interface, so the reference's material.cpp does not compile against its lights.h), the
+reference's two-call variant of material.cpp is tried, and then the submission's own files;
+the report says which was used.
+"""
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import pathlib
+import re
+import shutil
+import time
+
+from sandbox import Limits, Mount, Sandbox
+
+LIGHTS_HEADER = "lights.h"
+LIGHTS_SOURCE = "lights.cpp"
+MAX_FILE_BYTES = 1 << 20
+BUILD_LIMITS = Limits(cpu_seconds=600, wall_seconds=900, memory_bytes=4 << 30, output_bytes=256 << 10,
+                      file_bytes=512 << 20)
+
+
+@dataclasses.dataclass
+class StudentFiles:
+    files: list[str]  # in student-files.txt order
+    tasks: dict[str, list[str]]  # file -> its task ids
+
+    @classmethod
+    def read(cls, skeleton: pathlib.Path) -> "StudentFiles":
+        files, tasks = [], {}
+        for line in (skeleton / "student-files.txt").read_text().splitlines():
+            if line.strip() and not line.startswith("#"):
+                name, *ids = line.split()
+                files.append(name)
+                tasks[name] = ids
+        return cls(files, tasks)
+
+    def group_of(self, task: str) -> tuple[str, ...]:
+        """The student files a task lives in (A1.2: lights.h and lights.cpp)."""
+        return tuple(f for f in self.files if task in self.tasks[f])
+
+    def all_tasks(self) -> list[str]:
+        return sorted({t for ids in self.tasks.values() for t in ids})
+
+
+@dataclasses.dataclass
+class BuildResult:
+    programs: dict  # build key -> trace program ("own", or the group's files joined by '+')
+    failed: dict  # build key -> the compiler's message, trimmed
+    notes: list  # sentences for the report
+    taken: list  # student files taken from the submission
+    missing: list  # student files the submission lacks (the skeleton's are used)
+    ignored: list  # other files in the submission folder, not used
+    isolation: str
+    seconds: float
+    limit_messages: list  # a build limit that was hit, in words
+
+    def program_for(self, group: tuple[str, ...] | None) -> tuple[pathlib.Path | None, str | None]:
+        """The program for a group (None: the submission's own), and a note when it is a fallback."""
+        if group is None:
+            return self.programs.get("own"), None
+        key = group_key(group)
+        if key in self.programs:
+            return self.programs[key], None
+        if "own" in self.programs:
+            return self.programs["own"], f"built with all your own files: {self.failed.get(key, 'the mixed build failed')}"
+        return None, None
+
+
+def group_key(group: tuple[str, ...]) -> str:
+    return "+".join(group)
+
+
+def _target(name: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_]", "_", name)
+
+
+def collect_submission(submission: pathlib.Path, student: StudentFiles, destination: pathlib.Path):
+    """Copies the submission's student files (regular files only) into destination/own.
+
+    Returns (taken, missing, ignored). Anything else in the folder is ignored, by name."""
+    taken, ignored = [], []
+    own = destination / "own"
+    own.mkdir(parents=True)
+    if submission.is_dir():
+        for path in sorted(submission.rglob("*")):
+            relative = path.relative_to(submission).as_posix()
+            if path.is_dir() and not path.is_symlink():
+                continue
+            if relative in student.files and path.is_file() and not path.is_symlink() and path.parent == submission:
+                if path.stat().st_size > MAX_FILE_BYTES:
+                    ignored.append(f"{relative} (larger than {MAX_FILE_BYTES >> 20} MiB)")
+                    continue
+                shutil.copyfile(path, own / relative)
+                taken.append(relative)
+            else:
+                reason = "a link" if path.is_symlink() else "not a student file"
+                ignored.append(f"{relative} ({reason})")
+    missing = [f for f in student.files if f not in taken]
+    return taken, missing, ignored
+
+
+def _cmake_project(toolchain: dict, student: StudentFiles, src: pathlib.Path, submission_id: str) -> str:
+    """The submission's CMake project: object libraries per phase, programs per group."""
+    skeleton = pathlib.Path(toolchain["skeletonDir"])
+    framework = skeleton / "framework"
+    prebuilt = [pathlib.Path(p) for p in pathlib.Path(toolchain["referenceObjects"]).read_text().split()]
+    by_name = {p.name.removesuffix(".o"): p for p in prebuilt}  # "sampling.cpp" -> its object
+    callers = ["scene.cpp", "ray_tracer.cpp", "integrator_factory.cpp", "photon_integrator.cpp"]
+    cpps = [f for f in student.files if f.endswith(".cpp")]
+    lines = [
+        "cmake_minimum_required(VERSION 3.25)",
+        "project(caustic-graded LANGUAGES CXX)",
+        f'include("{skeleton}/cmake/caustic_dependencies.cmake")',
+        f'include("{toolchain["coreTargets"]}")',
+        f'set(fw "{framework}")',
+        "function(graded_objects name include)",
+        "  add_library(${name} OBJECT ${ARGN})",
+        '  target_include_directories(${name} PRIVATE "${include}" "${fw}")',
+        "  target_link_libraries(${name} PRIVATE caustic_prebuilt::caustic_core caustic_prebuilt::caustic_warnings)",
+        f'  target_compile_definitions(${{name}} PRIVATE CAUSTIC_SOLUTION_NAME="graded" '
+        f'CAUSTIC_BUILD_ID="graded-{submission_id}")',
+        "endfunction()",
+        "function(graded_program name)",
+        "  add_executable(${name} ${ARGN})",
+        "  target_link_libraries(${name} PRIVATE caustic_prebuilt::caustic_core)",
+        "endfunction()",
+    ]
+    own, mixed, ref = src / "own", src / "mixed", src / "ref"
+    # Phase 1, own: every student file of the submission (or the skeleton), its lights.h.
+    for f in cpps:
+        lines.append(f'graded_objects(own_{_target(f)} "{own}" "{own / f}")')
+    for c in callers + ["trace_main.cpp"]:
+        lines.append(f'graded_objects(own_{_target(c)} "{own}" "${{fw}}/{c}")')
+    own_objects = " ".join(f"$<TARGET_OBJECTS:own_{_target(f)}>" for f in cpps + callers + ["trace_main.cpp"])
+    lines.append(f"graded_program(trace-own {own_objects})")
+    # Phase 2, mixed: the submission's .cpp files (not lights.cpp) beside the reference's lights.h.
+    sources = []
+    for f in cpps:
+        if f != LIGHTS_SOURCE:
+            sources.append(f'"{mixed / f}"')
+            lines.append(f'graded_objects(mixed_{_target(f)} "{mixed}" "{mixed / f}")')
+    lines.append(f'graded_objects(mixed_trace_main "{mixed}" "${{fw}}/trace_main.cpp")')
+    # Phase 3, lights: the reference's .cpp files against the submission's lights.h.
+    for f in cpps + ["material-two-call.cpp"]:
+        if f != LIGHTS_SOURCE:
+            sources.append(f'"{ref / f}"')
+            lines.append(f'graded_objects(ref_{_target(f)} "{own}" "{ref / f}")')
+    lines.append(f"set_source_files_properties({' '.join(sources)} PROPERTIES GENERATED TRUE)")
+    # The programs. For a group of files: the group's files from the submission, the rest from
+    # the reference (prebuilt, or compiled against the submission's lights.h for the A1.2 group).
+    groups = sorted({student.group_of(t) for t in student.all_tasks()})
+    for group in groups:
+        name = f"trace-{_target(group_key(group))}"
+        if LIGHTS_HEADER in group:
+            for variant, material in (("", "material.cpp"), ("-two-call", "material-two-call.cpp")):
+                objects = [f"$<TARGET_OBJECTS:own_{_target(f)}>" for f in group if f.endswith(".cpp")]
+                objects += [f"$<TARGET_OBJECTS:own_{_target(c)}>" for c in callers + ["trace_main.cpp"]]
+                for f in cpps:
+                    if f not in group:
+                        objects.append(f"$<TARGET_OBJECTS:ref_{_target(material if f == 'material.cpp' else f)}>")
+                lines.append(f"graded_program({name}{variant} {' '.join(objects)})")
+        else:
+            objects = [f"$<TARGET_OBJECTS:mixed_{_target(f)}>" for f in group]
+            objects += [f'"{by_name[f]}"' for f in cpps if f not in group]
+            objects += [f'"{by_name[c]}"' for c in callers] + ["$<TARGET_OBJECTS:mixed_trace_main>"]
+            lines.append(f"graded_program({name} {' '.join(objects)})")
+    return "\n".join(lines) + "\n", groups
+
+
+def _trim(output: str, limit: int = 60) -> str:
+    """The compiler's errors without the noise: the first error lines and their context."""
+    keep = [line for line in output.splitlines()
+            if not line.startswith(("[", "ninja: build stopped", "FAILED: ")) and "Building CXX" not in line]
+    interesting = [i for i, line in enumerate(keep) if "error" in line or "undefined reference" in line]
+    if interesting:
+        start = max(0, interesting[0] - 3)
+        keep = keep[start:start + limit]
+    return "\n".join(keep[:limit]).strip()
+
+
+def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib.Path,
+                     isolation: str = "auto") -> BuildResult:
+    start = time.monotonic()
+    skeleton = pathlib.Path(toolchain["skeletonDir"])
+    reference = pathlib.Path(toolchain["referenceDir"])
+    student = StudentFiles.read(skeleton)
+    src = scratch / "src"
+    taken, missing, ignored = collect_submission(submission, student, src)
+    for f in missing:
+        shutil.copyfile(skeleton / "student" / f, src / "own" / f)
+    digest = hashlib.sha256()
+    for f in student.files:
+        digest.update(f.encode() + b"\0" + (src / "own" / f).read_bytes())
+    submission_id = digest.hexdigest()[:16]
+    project_text, groups = _cmake_project(toolchain, student, src, submission_id)
+    project, build = scratch / "project", scratch / "build"
+    project.mkdir()
+    build.mkdir()
+    (project / "CMakeLists.txt").write_text(project_text)
+
+    prebuilt = [pathlib.Path(p) for p in pathlib.Path(toolchain["referenceObjects"]).read_text().split()]
+    core_dir = pathlib.Path(toolchain["coreTargets"]).parent
+    mounts = [Mount(skeleton / "framework"), Mount(skeleton / "cmake"), Mount(skeleton / "student-files.txt"),
+              Mount(core_dir), Mount(pathlib.Path(toolchain["coreLibrary"]))] + [Mount(p) for p in prebuilt]
+    notes, failed, limit_messages = [], {}, []
+    with Sandbox(mounts, scratch=scratch, mode=isolation) as sandbox:
+        def step(argv, what):
+            result = sandbox.run(argv, cwd=build, limits=BUILD_LIMITS)
+            if result.limits_hit:
+                limit_messages.append(f"{what}: {result.describe()}")
+            return result
+
+        configure = step([toolchain["cmake"], "-S", str(project), "-B", str(build), "-G", toolchain["generator"],
+                          f"-DCMAKE_MAKE_PROGRAM={toolchain['makeProgram']}",
+                          f"-DCMAKE_CXX_COMPILER={toolchain['cxxCompiler']}",
+                          f"-DCMAKE_BUILD_TYPE={toolchain['buildType'] or 'Release'}"], "configuring")
+        if not configure.ok:
+            raise RuntimeError("the grader's build project for this submission does not configure (a grader bug):\n" +
+                               configure.stdout[-3000:] + configure.stderr[-3000:])
+        ninja = [toolchain["makeProgram"], "-C", str(build), "-k", "0"]
+        # Phase 1: the submission's own program.
+        own = step(ninja + ["trace-own"], "building your files")
+        if not (build / "trace-own").is_file():
+            failed["own"] = _trim(own.stdout + own.stderr) or own.describe()
+        # Phase 2: the mixed objects, now with the reference's lights.h beside them.
+        (src / "mixed").mkdir()
+        for f in student.files:
+            if f.endswith(".cpp") and f != LIGHTS_SOURCE:
+                shutil.copyfile(src / "own" / f, src / "mixed" / f)
+        shutil.copyfile(reference / LIGHTS_HEADER, src / "mixed" / LIGHTS_HEADER)
+        mixed_targets = [f"trace-{_target(group_key(g))}" for g in groups if LIGHTS_HEADER not in g]
+        mixed = step(ninja + mixed_targets, "building your files beside the reference's")
+        # Phase 3: the reference's sources, against the submission's lights.h.
+        (src / "ref").mkdir()
+        for f in student.files:
+            if f.endswith(".cpp") and f != LIGHTS_SOURCE:
+                shutil.copyfile(reference / f, src / "ref" / f)
+        shutil.copyfile(pathlib.Path(toolchain["twoCallMaterial"]), src / "ref" / "material-two-call.cpp")
+        lights_group = next(g for g in groups if LIGHTS_HEADER in g)
+        lights_target = f"trace-{_target(group_key(lights_group))}"
+        lights = step(ninja + [lights_target, lights_target + "-two-call"], "building the reference's files with "
+                      "your lights.h")
+        isolation_used = sandbox.isolation
+
+    programs = {}
+    if (build / "trace-own").is_file():
+        programs["own"] = build / "trace-own"
+    for group in groups:
+        key, target = group_key(group), f"trace-{_target(group_key(group))}"
+        if (build / target).is_file():
+            programs[key] = build / target
+        elif LIGHTS_HEADER in group and (build / (target + "-two-call")).is_file():
+            programs[key] = build / (target + "-two-call")
+            notes.append("A1.2 was graded with the reference's two-call material.cpp (getDirection, then "
+                         "getAttenuation), because the reference's material.cpp does not compile against your "
+                         "lights.h: fine, that is fix (a) of the handout.")
+        elif "own" not in failed:
+            phase = lights if LIGHTS_HEADER in group else mixed
+            message = _trim(phase.stdout + phase.stderr) or "it did not build"
+            failed[key] = (f"your {', '.join(group)} did not build beside the reference's other files "
+                           f"(so this task is graded with all your own files): {message[:400]}")
+            notes.append(f"{', '.join(group)}: {failed[key]}")
+    return BuildResult(programs, failed, notes, taken, missing, ignored, isolation_used,
+                       time.monotonic() - start, limit_messages)
