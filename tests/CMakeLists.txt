@@ -6,6 +6,7 @@
 #   skeleton     what students receive (tests/skeleton/; its slow standalone build also `slow`)
 #   validation   opt-in: against Mitsuba 3 (not run by default; see validation/README.md)
 #   benchmark    opt-in: speed and error (not run by default)
+#   stability    scenes built to break one method each (stability/)
 find_package(Catch2 2 REQUIRED)
 find_package(Boost 1.81 REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -59,6 +60,9 @@ add_subdirectory(grader)  # the grader's tests (tests/grader/CMakeLists.txt)
 
 # The skeleton students receive: drift from the reference, untouched runs, bit-identity.
 add_subdirectory(skeleton)
+
+# Where each method fails: NaN/Inf, fireflies, missing light, leaks (label `stability`).
+add_subdirectory(stability)
 
 # ---- Opt-in: validation against Mitsuba 3 (tests/validation/README.md) -------------------
 # cmake --preset default -DCAUSTIC_VALIDATION=ON && ctest --preset default -L validation
