@@ -23,9 +23,11 @@ Isolation, strongest first; mode "auto" takes the first that works here (probed 
 
 Limits, for every process the program starts: RLIMIT_CPU (per process: the wall limit bounds
 the tree), RLIMIT_AS, RLIMIT_FSIZE, RLIMIT_NPROC (only where it counts this sandbox alone:
-inside bwrap, or as the sandbox's own user), no core files. stdout and stderr are read as
-they come; the first output_bytes are kept (and the last 8 KiB of each stream), the rest is
-counted, and a program that prints OUTPUT_STOP_FACTOR times that is stopped.
+inside bwrap, or as the sandbox's own user), no core files; the files under the scratch
+directory together (measured every second; bwrap's /tmp is a tmpfs of file_bytes). stdout
+and stderr are read as they come; the first output_bytes are kept (and the last 8 KiB of
+each stream), the rest is counted, and a program that prints OUTPUT_STOP_FACTOR times that
+is stopped.
 Stdlib only: the grader must run on a bare Debian or Gradescope image.
 """
 from __future__ import annotations
@@ -63,6 +65,7 @@ class Limits:
     output_bytes: int = 1 << 20  # captured stdout+stderr kept (the rest is discarded, counted, and marked)
     file_bytes: int = 512 << 20  # RLIMIT_FSIZE for files the process writes
     processes: int = 256  # RLIMIT_NPROC where it works (per-uid: only meaningful for the unprivileged user)
+    disk_bytes: int = 2 << 30  # all files under the scratch and writable mounts (measured every second)
 
 
 @dataclass
@@ -117,6 +120,7 @@ def _describe_limit(hit: str) -> str:
     texts = {"memory": f"ran out of memory (limit: {amount} of address space)",
              "output": f"printed far more than its output limit of {amount} and was stopped",
              "file": f"wrote a file larger than its limit of {hit[len('file size '):]}",
+             "disk": f"filled more than its disk limit of {amount} (all its files together) and was stopped",
              "processes": f"tried to start more than {amount} processes"}
     return texts.get(kind, hit)
 
@@ -186,9 +190,10 @@ _ETC = ("alternatives", "ld.so.cache", "ld.so.conf", "ld.so.conf.d", "passwd", "
         "localtime", "python3")
 
 
-def _system_binds() -> list[str]:
+def _system_binds(temporary_bytes: int) -> list[str]:
     """Read-only system directories that g++, cmake, ninja and python3 need; nothing of /etc
-    beyond the files those read (no secrets, no machine configuration)."""
+    beyond the files those read (no secrets, no machine configuration). The private /tmp,
+    /var/tmp and /dev/shm are memory: each gets a size (bwrap's --size)."""
     args = []
     for top in ("/usr", "/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"):
         if os.path.islink(top):
@@ -198,7 +203,21 @@ def _system_binds() -> list[str]:
     names = list(_ETC) + sorted(p.name for p in Path("/etc").glob("python3.*"))
     for name in names:
         args += ["--ro-bind-try", f"/etc/{name}", f"/etc/{name}"]
-    return args + ["--proc", "/proc", "--dev", "/dev", "--tmpfs", "/tmp", "--tmpfs", "/var/tmp"]
+    args += ["--proc", "/proc", "--dev", "/dev"]
+    for place in ("/tmp", "/var/tmp", "/dev/shm"):
+        args += (["--size", str(temporary_bytes)] if _bwrap_sizes() else []) + ["--tmpfs", place]
+    return args
+
+
+_sizes_known: list[bool] = []
+
+
+def _bwrap_sizes() -> bool:
+    """Whether this bwrap has --size (0.8 does; older ones would fail the probe with it)."""
+    if not _sizes_known:
+        help_text = subprocess.run(["bwrap", "--help"], capture_output=True, text=True).stdout
+        _sizes_known.append("--size" in help_text)
+    return _sizes_known[0]
 
 
 _probe_cache: dict[tuple, str | None] = {}
@@ -343,14 +362,15 @@ class Sandbox:
             return {"user": self._slot.uid, "group": self._slot.gid, "extra_groups": []}
         return {}
 
-    def _bwrap_command(self, variant, argv, cwd, limits_arg, status_fd, probe=False) -> list[str]:
+    def _bwrap_command(self, variant, argv, cwd, limits_arg, status_fd, probe=False,
+                       temporary_bytes: int = 64 << 20) -> list[str]:
         command = ["bwrap", "--die-with-parent", "--new-session"]
         if variant == "root":  # no user namespace: root makes the others, setpriv drops to the user
             command += ["--unshare-ipc", "--unshare-pid", "--unshare-net", "--unshare-uts", "--unshare-cgroup-try",
                         "--cap-add", "CAP_SETUID", "--cap-add", "CAP_SETGID"]
         else:
             command += ["--unshare-all", "--unshare-net", "--cap-drop", "ALL"]
-        command += ["--hostname", "caustic-sandbox"] + _system_binds()
+        command += ["--hostname", "caustic-sandbox"] + _system_binds(temporary_bytes)
         binds = [] if probe else [(m.target or m.source, m.source, m.writable) for m in self.mounts]
         binds.append((self.scratch, self.scratch, True))
         for target, source, writable in sorted(binds, key=lambda b: len(Path(b[0]).parts)):  # parents first
@@ -358,7 +378,7 @@ class Sandbox:
         for path in ([] if probe else self.hide):
             command += ["--tmpfs", str(path), "--remount-ro", str(path)] if path.is_dir() else \
                        ["--ro-bind", "/dev/null", str(path)]
-        command += ["--chdir", str(cwd), "--"]
+        command += ["--remount-ro", "/", "--chdir", str(cwd), "--"]  # the root's tmpfs: no writing there
         if variant == "root" and self._slot:
             command += ["setpriv", f"--reuid={self._slot.uid}", f"--regid={self._slot.gid}", "--clear-groups",
                         "--inh-caps=-all", "--bounding-set=-all", "--no-new-privs", "--"]
@@ -412,7 +432,8 @@ class Sandbox:
         status_read, status_write = os.pipe()
         limits_arg = self._limits_arg(limits)
         if self._kind == "bubblewrap":
-            command = _supervised(self._bwrap_command(self._variant, argv, cwd, limits_arg, status_write))
+            command = _supervised(self._bwrap_command(self._variant, argv, cwd, limits_arg, status_write,
+                                                      temporary_bytes=limits.file_bytes))
             popen_cwd = "/"
         else:
             command = [_python(), "-I", "-S", "-c", _SUPERVISOR, str(status_write), limits_arg] + argv
@@ -435,7 +456,8 @@ class Sandbox:
             if owned_stdin:
                 owned_stdin.close()
         try:
-            outcome = Watch(process, limits).watch(start)
+            writable = [self.scratch] + [m.source for m in self.mounts if m.writable]
+            outcome = Watch(process, limits, writable).watch(start)
         except BaseException:
             kill_now(process)
             raise

@@ -2,7 +2,7 @@
 // (tests/grader/test_sandbox.py builds it inside the sandbox and runs it there).
 //
 //   sandbox_misbehave hello | exit N | segfault | abort | throw | spin | sleep | ignore-term
-//   sandbox_misbehave allocate | flood | big-file PATH | fork-bomb TOKEN | orphan TOKEN [stay]
+//   sandbox_misbehave allocate | flood | big-file PATH | many-files | fork-bomb TOKEN | orphan TOKEN [stay]
 //   sandbox_misbehave read PATH... | write PATH... | connect PORT
 //
 // TOKEN only marks the processes' command lines, so that the test can look for survivors.
@@ -78,6 +78,14 @@ int main(int argc, char** argv)
                 std::perror("big-file");
                 return 1;
             }
+    } else if (mode == "many-files") {  // each file small, together without end
+        const std::string block(512 << 10, 'x');
+        for (int i = 0;; ++i) {
+            std::FILE* file = std::fopen(("part-" + std::to_string(i)).c_str(), "wb");
+            if (!file || std::fwrite(block.data(), 1, block.size(), file) != block.size()) return 1;
+            std::fclose(file);
+            usleep(10000);
+        }
     } else if (mode == "fork-bomb") {
         bool reported = false;
         for (;;)

@@ -30,6 +30,18 @@ def size_text(count: int) -> str:
     return f"{count} bytes"
 
 
+def disk_usage(path) -> int:
+    """Bytes allocated to the files under `path` (st_blocks: a sparse file counts what it holds)."""
+    total = 0
+    for _, _, files, dir_fd in os.fwalk(path, follow_symlinks=False):
+        for name in files:
+            try:
+                total += os.stat(name, dir_fd=dir_fd, follow_symlinks=False).st_blocks * 512
+            except OSError:
+                pass
+    return total
+
+
 def signal_text(number: int) -> str:
     try:
         return signal.Signals(number).name
@@ -93,8 +105,8 @@ class _Stream:
 class Watch:
     """Reads a running sandbox's output, enforces wall time and output size, reaps it."""
 
-    def __init__(self, process: subprocess.Popen, limits):
-        self.process, self.limits = process, limits
+    def __init__(self, process: subprocess.Popen, limits, writable: list):
+        self.process, self.limits, self.writable = process, limits, writable
         self.streams = {process.stdout.fileno(): _Stream(), process.stderr.fileno(): _Stream()}
         self.budget = limits.output_bytes
         self.printed = 0
@@ -117,6 +129,7 @@ class Watch:
             selector.register(pipe.fileno(), selectors.EVENT_READ)
         deadline, exited, drain_until = start + self.limits.wall_seconds, False, 0.0
         stop_at = OUTPUT_STOP_FACTOR * self.limits.output_bytes
+        next_disk_check = start + 1.0
         while True:
             now = time.monotonic()
             if exited and (not selector.get_map() or now > drain_until):
@@ -142,6 +155,10 @@ class Watch:
                     drain_until = now + 1.0
                 elif now > deadline:
                     self.stop(f"wall time {self.limits.wall_seconds:g} s")
+                elif now > next_disk_check:
+                    next_disk_check = now + 1.0
+                    if sum(map(disk_usage, self.writable)) > self.limits.disk_bytes:
+                        self.stop(f"disk {size_text(self.limits.disk_bytes)}")
                 elif self.kill_sent and now > self.kill_sent + 1.0:
                     kill_now(self.process)  # the supervisor did not finish within a second
                     if now > self.kill_sent + 30.0:

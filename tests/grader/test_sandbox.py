@@ -9,6 +9,7 @@ Each mode's class builds tests/grader/sandbox_misbehave.cpp inside its own sandb
 pytest: Debian's python3 has no pytest. A mode this machine lacks is skipped, saying why.
 """
 import os
+import shutil
 import socket
 import sys
 import tempfile
@@ -145,6 +146,14 @@ class ModeTests:
         self.assertEqual(result.limits_hit, ["file size 1 MiB"])
         self.assertLessEqual((self.scratch / "huge.bin").stat().st_size, 1 << 20)
         (self.scratch / "huge.bin").unlink()
+
+    def test_many_small_files_hit_the_disk_limit(self):
+        folder = self.scratch / "many"
+        folder.mkdir(exist_ok=True)
+        result = self.sandbox.run([self.program, "many-files"], cwd=folder, limits=Limits(disk_bytes=2 << 20))
+        self.assertEqual(result.limits_hit, ["disk 2 MiB"])
+        self.assertIn("disk limit of 2 MiB", result.describe())
+        shutil.rmtree(folder)
 
     def test_a_fork_bomb_is_bounded_and_leaves_nothing(self):
         if self.mode == "none":
