@@ -21,19 +21,25 @@ Radiance estimateReflectedRadiance(const PhotonMap& map, const Hit& hit, const V
     const NearbyPhotons nearby = map.nearest(hit.position, lookup.nearestPhotons, lookup.maxRadius);
     const Vec3 normal = hit.facingNormal();
     Radiance flux(0.0);
-    for (const Photon* photon : nearby.photons) {
+    for (std::size_t i = 0; i < nearby.photons.size(); ++i) {
+        const Photon& photon = *nearby.photons[i];
+        // Only the photons strictly inside the disc: when k were found, the k-th lies on its
+        // edge, and counting it would make the estimate k / (k - 1) too bright on average
+        // (derivations.md (g)); with fewer than k, all of them lie inside.
+        if (nearby.distancesSquared[i] >= nearby.radiusSquared) continue;
         // Only photons that arrived on this side of this surface: a photon on the other
         // face of a wall, or on the neighbouring wall at a corner, is not light reaching here.
-        if (glm::dot(photon->normal, normal) > 0.9 && glm::dot(photon->direction, normal) < 0.0) flux += photon->flux;
+        if (glm::dot(photon.normal, normal) > 0.9 && glm::dot(photon.direction, normal) < 0.0) flux += photon.flux;
     }
     // Irradiance = flux / area of the disc (no filter); a Lambertian surface reflects
     // radiance (kd / pi) * irradiance in every direction.
     const Radiance irradiance = flux / (kPi * nearby.radiusSquared);
     return kd * kInvPi * irradiance;
     // === stub
-    //: // TODO(A2.4): irradiance = the flux of the nearby photons that arrived on this side of
-    //: // this surface, divided by the area of the search disc; reflected radiance = (kd / pi)
-    //: // * irradiance. See handouts/assignment.md §A2.4 Radiance estimate.
+    //: // TODO(A2.4): irradiance = the flux of the nearby photons strictly inside the search disc
+    //: // (closer than radiusSquared: not the k-th) that arrived on this side of this surface,
+    //: // divided by the disc's area; reflected radiance = (kd / pi) * irradiance.
+    //: // See handouts/assignment.md §A2.4 Radiance estimate.
     //: reportNotImplemented("A2.4", __FILE__, __LINE__);
     //: (void)map, (void)hit, (void)kd, (void)lookup;  // unused until you write the body
     //: return Radiance(0.0);  // no light

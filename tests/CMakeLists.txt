@@ -53,6 +53,9 @@ caustic_add_test_program(reference-determinism SOLUTION reference LABELS determi
 add_executable(image-error benchmark/image_error.cpp)
 target_link_libraries(image-error PRIVATE caustic_core)
 set_target_properties(image-error PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+add_executable(ratio-map benchmark/ratio_map.cpp)
+target_link_libraries(ratio-map PRIVATE reference-objects)
+set_target_properties(ratio-map PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
 # The grader (tests/grader/): build/bin/grade.
 include(grader/grader.cmake)

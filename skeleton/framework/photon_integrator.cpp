@@ -93,10 +93,37 @@ std::vector<Photon> tracePhotons(const Scene& scene, long long count, bool caust
     return photons;
 }
 
+PrecomputedRadiance precomputeGlobalRadiance(const PhotonMap& globalMap, int stride, int threads,
+                                             const PhotonLookup& lookup)
+{
+    // The radiance at the points (every stride-th global photon) is estimated from the other
+    // photons, not from the whole map: a gathering ray reads the point nearest to where it
+    // ends, which favours points with few photons around them, and a point's own photon
+    // would count itself. Both bias the mean (-2% and +2% at k = 50, not cancelling at other
+    // k); from photons independent of the points, the lookup keeps the estimate's mean
+    // (handouts/derivations.md (g)).
+    PhotonMap others;
+    others.build(photonsBetweenPoints(globalMap, stride));
+    PrecomputedRadiance radiance;
+    radiance.build(globalMap, stride, threads, [&](const Photon& photon) {
+        Hit hit;
+        hit.position = photon.position;
+        hit.normal = photon.normal;  // already on the side the photon arrived from
+        hit.frontFace = true;
+        hit.material = photon.material;
+        return estimateReflectedRadiance(others, hit, photon.material->kd, lookup);
+    });
+    return radiance;
+}
+
 PhotonIntegrator::PhotonIntegrator(const Scene& scene, const PhotonSettings& settings)
     : scene_(scene), settings_(settings), tracer_(scene)
 {
     findEmitters(scene);  // reports unsupported lights before any work is done
+    if (settings.precomputeStride < 2)
+        throw std::invalid_argument(
+            "PhotonSettings::precomputeStride must be 2 or more: the radiance at the points "
+            "is estimated from the photons between them");
 }
 
 void PhotonIntegrator::beginPass(int pass, int threads)
@@ -108,14 +135,7 @@ void PhotonIntegrator::beginPass(int pass, int threads)
         tracePhotons(scene_, settings_.globalPhotons, false, settings_.seed, 2 * std::uint64_t(pass), threads));
     causticMap_.build(
         tracePhotons(scene_, settings_.causticPhotons, true, settings_.seed, 2 * std::uint64_t(pass) + 1, threads));
-    globalRadiance_.build(globalMap_, settings_.precomputeStride, threads, [&](const Photon& photon) {
-        Hit hit;
-        hit.position = photon.position;
-        hit.normal = photon.normal;  // already on the side the photon arrived from
-        hit.frontFace = true;
-        hit.material = photon.material;
-        return estimateReflectedRadiance(globalMap_, hit, photon.material->kd, settings_.lookup);
-    });
+    globalRadiance_ = precomputeGlobalRadiance(globalMap_, settings_.precomputeStride, threads, settings_.lookup);
     photonSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 

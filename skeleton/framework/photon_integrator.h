@@ -13,7 +13,7 @@ struct PhotonSettings {
     long long causticPhotons = 200000;  // emitted per pass for the caustic map
     PhotonLookup lookup{50, 0.1};
     int gatherRays = 4;
-    int precomputeStride = 4;  // precompute the global radiance at every 4th photon
+    int precomputeStride = 4;  // precompute the global radiance at every 4th photon (2 or more)
     std::uint64_t seed = 1;
 };
 
@@ -42,5 +42,11 @@ private:
 // deterministically: the photons come out in emission order whatever the thread count.
 std::vector<Photon> tracePhotons(const Scene& scene, long long count, bool causticMap, std::uint64_t seed,
                                  std::uint64_t stream, int threads);
+
+// The global map's reflected radiance at every stride-th photon (stride 2 or more), by the
+// student's estimateReflectedRadiance on the photons between those points: what final
+// gathering reads (PhotonContext::globalRadianceAt).
+PrecomputedRadiance precomputeGlobalRadiance(const PhotonMap& globalMap, int stride, int threads,
+                                             const PhotonLookup& lookup);
 
 }  // namespace caustic

@@ -146,6 +146,21 @@ Radiance PrecomputedRadiance::at(const Vec3& position, const Vec3& normal, doubl
     return Radiance(0.0);
 }
 
+std::vector<Photon> photonsBetweenPoints(const PhotonMap& map, int stride)
+{
+    std::vector<Photon> others;
+    if (stride <= 1) return others;
+    const std::vector<Photon>& photons = map.photons();
+    others.reserve(photons.size() - (photons.size() + std::size_t(stride) - 1) / std::size_t(stride));
+    const double scale = double(stride) / double(stride - 1);
+    for (std::size_t i = 0; i < photons.size(); ++i) {
+        if (i % std::size_t(stride) == 0) continue;
+        others.push_back(photons[i]);
+        others.back().flux *= scale;
+    }
+    return others;
+}
+
 void parallelFor(long long count, int threads, const std::function<void(long long)>& f)
 {
     constexpr long long kChunk = 256;

@@ -87,6 +87,14 @@ private:
     std::unique_ptr<PhotonPositionTree> tree_;
 };
 
+// The photons of `map` that PrecomputedRadiance::build with this stride does not take as
+// points (all but 0, stride, 2 stride, ...), each with its flux times stride / (stride - 1),
+// so that together they carry the whole map's power (none when stride is 1). The framework
+// estimates the radiance at the points from these: the photons around a point are then
+// independent of where the points are, which the nearest-point lookup needs to keep the
+// estimate's mean (handouts/derivations.md (g)).
+std::vector<Photon> photonsBetweenPoints(const PhotonMap& map, int stride);
+
 // Runs f(i) for i in [0, count) on `threads` threads.
 void parallelFor(long long count, int threads, const std::function<void(long long)>& f);
 

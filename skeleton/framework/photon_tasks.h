@@ -42,7 +42,8 @@ struct PhotonContext {
     const PhotonMap& globalMap;
     const PhotonMap& causticMap;
     // The global map's reflected radiance, precomputed by the framework with your A2.4 at
-    // a subset of the global photons: what a final-gathering ray reads where it ends.
+    // every 4th global photon (from the photons between those points): what a
+    // final-gathering ray reads where it ends (precomputeGlobalRadiance).
     const PrecomputedRadiance& globalRadiance;
     PhotonLookup lookup;
     int gatherRays = 4;

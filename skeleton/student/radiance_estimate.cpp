@@ -13,9 +13,10 @@ namespace caustic {
 
 Radiance estimateReflectedRadiance(const PhotonMap& map, const Hit& hit, const Vec3& kd, const PhotonLookup& lookup)
 {
-    // TODO(A2.4): irradiance = the flux of the nearby photons that arrived on this side of
-    // this surface, divided by the area of the search disc; reflected radiance = (kd / pi)
-    // * irradiance. See handouts/assignment.md §A2.4 Radiance estimate.
+    // TODO(A2.4): irradiance = the flux of the nearby photons strictly inside the search disc
+    // (closer than radiusSquared: not the k-th) that arrived on this side of this surface,
+    // divided by the disc's area; reflected radiance = (kd / pi) * irradiance.
+    // See handouts/assignment.md §A2.4 Radiance estimate.
     reportNotImplemented("A2.4", __FILE__, __LINE__);
     (void)map, (void)hit, (void)kd, (void)lookup;  // unused until you write the body
     return Radiance(0.0);  // no light

@@ -4,6 +4,7 @@
 // highest count it agrees with the path tracer block by block within the measured bound.
 #include "../support/scene_fixture.h"
 #include "../support/statistics.h"
+#include "image_io.h"
 #include "path_integrator.h"
 #include "photon_integrator.h"
 #include "render_loop.h"
@@ -132,4 +133,83 @@ TEST_CASE("A2.6 agreement: with no caustic paths the photon-mapped box matches t
             }
         }
     WARN("largest relative block difference beyond 2 sigma: " << worstRelative);
+}
+
+namespace {
+
+// The pixels of a width x height image of `scene` whose four 2 x 2 sub-positions all see
+// the ceiling (the square facing down at y = 2 that does not emit): edges left out.
+std::vector<std::size_t> ceilingPixels(const Scene& scene, int width, int height)
+{
+    int ceiling = -1;
+    for (std::size_t i = 0; i < scene.squares().size(); ++i) {
+        const Parallelogram& square = scene.squares()[i];
+        if (square.normal.y < -0.99 && std::abs(square.corner.y - 2.0) < 1e-9 &&
+            scene.squareMaterial(i).ke == Vec3(0.0))
+            ceiling = int(scene.spheres().size() + i);
+    }
+    REQUIRE(ceiling >= 0);
+    const Camera camera(scene.cameraDescription(), width, height);
+    std::vector<std::size_t> pixels;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            bool all = true;
+            for (const double dy : {0.25, 0.75})
+                for (const double dx : {0.25, 0.75}) {
+                    Hit hit;
+                    all = all && scene.intersect(camera.generateRay(x + dx, y + dy), hit) && hit.primitive == ceiling;
+                }
+            if (all) pixels.push_back(std::size_t(y) * width + x);
+        }
+    return pixels;
+}
+
+}  // namespace
+
+// Slow (about a minute on 2 cores), so hidden from the default suite: run it with
+//   build/tests/reference-statistical "[slow]"
+TEST_CASE("A2.6 the canonical ceiling at 16x the default photons is within 0.5% of the path reference (slow)",
+          "[.][slow][A2.6]")
+{
+    // The ceiling is lit only by indirect light and caustics, both density estimates, so
+    // it shows their bias plainly: with the textbook k / (pi r^2) it came out 1.5 - 2% too
+    // bright at 1x, 4x and 16x the photons alike. Each pass (its own seed: independent maps)
+    // gives one ratio of its ceiling's mean radiance to the converged path-traced
+    // reference's (16384 spp); the passes' mean must be within 0.5% of 1. The test first
+    // requires the standard error to be under 0.15%, so that an unbiased renderer fails
+    // with probability under 0.1% (|z| > 3.3).
+    const auto scene = assignmentScene("cornell-spheres.ray");
+    const ChannelImage reference =
+        readExr(std::string(CAUSTIC_SOURCE_DIR) + "/assignments/monte-carlo/references/cornell-spheres.path.exr");
+    const std::vector<std::size_t> pixels = ceilingPixels(*scene, reference.width, reference.height);
+    REQUIRE(pixels.size() > 1000);
+    double referenceSum = 0.0;
+    for (const char* channel : {"R", "G", "B"})
+        for (const std::size_t i : pixels) referenceSum += reference.channel(channel, "reference")[i];
+    const Camera camera(scene->cameraDescription(), reference.width, reference.height);
+    testing::RunningStatistics ratios;
+    for (int pass = 0; pass < 8; ++pass) {
+        PhotonSettings settings;  // the defaults, with 16 times the photons
+        settings.globalPhotons *= 16;
+        settings.causticPhotons *= 16;
+        settings.seed = testing::testSeed() * 1000 + std::uint64_t(pass);
+        PhotonIntegrator integrator(*scene, settings);
+        RenderSettings renderSettings;
+        renderSettings.samplesPerEstimate = 2;
+        renderSettings.seed = settings.seed;
+        Film film(reference.width, reference.height);
+        render(camera, integrator, renderSettings, film);
+        double sum = 0.0;
+        for (const std::size_t i : pixels) {
+            const Radiance mean =
+                film.pixel(int(i % std::size_t(reference.width)), int(i / std::size_t(reference.width))).mean();
+            sum += mean.x + mean.y + mean.z;
+        }
+        ratios.add(sum / referenceSum);
+        UNSCOPED_INFO("pass " << pass << ": ceiling photon / path = " << sum / referenceSum);
+    }
+    INFO("ceiling photon / path over " << ratios.count << " passes: " << ratios.mean << " +- "
+                                       << ratios.standardError());
+    REQUIRE(ratios.standardError() < 0.0015);
+    CHECK(std::abs(ratios.mean - 1.0) < 0.005);
 }

@@ -196,21 +196,115 @@ TEST_CASE("A2.4 photon density under a point light matches I cos / d^2 (t-test o
     }
 }
 
-TEST_CASE("A2.4 the k-nearest estimate uses the k-th photon's distance and this side's photons only", "[unit][A2.4]")
+TEST_CASE("A2.4 the k-nearest estimate counts this side's photons strictly inside the k-th photon's distance",
+          "[unit][A2.4]")
 {
-    // Four photons of flux 1 on the floor at distance 0.1, one below it (other side).
-    std::vector<Photon> photons;
-    for (int i = 0; i < 4; ++i) {
-        const double angle = i * kPi / 2;
-        photons.push_back(Photon{Vec3(0.1 * std::cos(angle), 0, 0.1 * std::sin(angle)), Vec3(0, -1, 0), Vec3(0, 1, 0),
-                                 Radiance(1.0), nullptr});
-    }
-    photons.push_back(Photon{Vec3(0, -1e-4, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Radiance(100.0), nullptr});
+    // On the floor around the origin (normal +y), at distinct distances: two photons that
+    // count, one on the other face right below the origin and one on a neighbouring wall at
+    // x = -0.07 (both found, neither counts), and the 5th nearest at 0.1, which sets the
+    // radius but lies on the disc's edge, not inside it. One far away is never found.
+    const std::vector<Photon> photons = {
+        Photon{Vec3(0.05, 0, 0), Vec3(0, -1, 0), Vec3(0, 1, 0), Radiance(1.0), nullptr},
+        Photon{Vec3(0, 0, 0.06), Vec3(0, -1, 0), Vec3(0, 1, 0), Radiance(2.0), nullptr},
+        Photon{Vec3(0, -1e-4, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Radiance(100.0), nullptr},
+        Photon{Vec3(-0.07, 0, 0), Vec3(-1, 0, 0), Vec3(1, 0, 0), Radiance(50.0), nullptr},
+        Photon{Vec3(0, 0, -0.1), Vec3(0, -1, 0), Vec3(0, 1, 0), Radiance(4.0), nullptr},
+        Photon{Vec3(0.3, 0, 0), Vec3(0, -1, 0), Vec3(0, 1, 0), Radiance(1000.0), nullptr},
+    };
     PhotonMap map;
     map.build(photons);
+    // k = 5 found within maxRadius 1: r = 0.1 (the 5th), E = (1 + 2) / (pi 0.1^2).
     const Radiance radiance = estimateReflectedRadiance(map, floorHit(Vec3(0.0)), Vec3(1.0), PhotonLookup{5, 1.0});
-    // k = 5 photons found: the 5th (farthest) is at 0.1, so E = 4 / (pi 0.01).
-    CHECK(radiance.x == Approx(kInvPi * 4.0 / (kPi * 0.01)));
+    CHECK(radiance.x == Approx(kInvPi * 3.0 / (kPi * 0.01)));
+    // Fewer than k within maxRadius 0.065: r = 0.065 and every kept photon found counts.
+    const Radiance capped = estimateReflectedRadiance(map, floorHit(Vec3(0.0)), Vec3(1.0), PhotonLookup{5, 0.065});
+    CHECK(capped.x == Approx(kInvPi * 3.0 / (kPi * 0.065 * 0.065)));
+}
+
+namespace {
+
+// A plane of uniform irradiance: `count` photons of flux 1 spread uniformly over the square
+// [-side/2, side/2]^2 of the floor y = 0, so E = count / side^2 away from its edges.
+std::vector<Photon> uniformFloorPhotons(std::uint64_t seed, std::uint64_t map, int count, double side,
+                                        const Material* floor)
+{
+    RandomStream random(seed, 12, map);
+    std::vector<Photon> photons;
+    photons.reserve(std::size_t(count));
+    for (int i = 0; i < count; ++i) {
+        const double x = (random.nextDouble() - 0.5) * side, z = (random.nextDouble() - 0.5) * side;
+        photons.push_back(Photon{Vec3(x, 0, z), Vec3(0, -1, 0), Vec3(0, 1, 0), Radiance(1.0), floor});
+    }
+    return photons;
+}
+
+}  // namespace
+
+TEST_CASE("A2.4 on a plane of uniform irradiance the k = 50 estimate's mean is the irradiance (t-test, 0.3%)",
+          "[statistical][A2.4]")
+{
+    // With the k - 1 photons strictly inside the k-th photon's distance r, (k - 1) / (pi r^2)
+    // is an exactly unbiased density for uniformly spread photons, with or without the
+    // maxRadius cap (derivations.md (g)); counting the k-th photon as well makes it
+    // k / (k - 1) = 1.0204 times too bright at k = 50. One photon per unit area, r about 4;
+    // the estimates of one map, on a grid 10 units inside its edges, are averaged into one
+    // sample, and the maps are independent. Two settings: maxRadius 10 (never reached) and
+    // maxRadius 4 (reached about half the time). Family-wise false-failure rate 1%; the
+    // standard error is about 0.045% of E, so a bias of 0.3% fails with probability > 0.999.
+    constexpr int kMaps = 24, kPhotons = 40000;
+    constexpr double kSide = 200.0, kIrradiance = kPhotons / (kSide * kSide);
+    const Material floor(MaterialDescription{Vec3(1.0), Vec3(0.0), Vec3(0.0), Vec3(0.0), 1.0});
+    const std::vector<double> maxRadii = {10.0, 4.0};
+    std::vector<testing::RunningStatistics> maps(maxRadii.size());
+    for (int m = 0; m < kMaps; ++m) {
+        PhotonMap map;
+        map.build(uniformFloorPhotons(testing::testSeed(), std::uint64_t(m), kPhotons, kSide, &floor));
+        for (std::size_t setting = 0; setting < maxRadii.size(); ++setting) {
+            testing::RunningStatistics estimates;
+            for (double x = -90.0; x <= 90.0; x += 4.0)
+                for (double z = -90.0; z <= 90.0; z += 4.0)
+                    estimates.add(estimateReflectedRadiance(map, floorHit(Vec3(x, 0, z)), floor.kd,
+                                                            PhotonLookup{50, maxRadii[setting]})
+                                      .x);
+            maps[setting].add(estimates.mean * kPi / kIrradiance);  // L_r = (kd / pi) E with kd = 1
+        }
+    }
+    const double level = testing::sidakLevel(0.01, int(maxRadii.size()));
+    for (std::size_t setting = 0; setting < maxRadii.size(); ++setting) {
+        INFO("maxRadius " << maxRadii[setting] << ": estimate / E = " << maps[setting].mean << " +- "
+                          << maps[setting].standardError() << " (counting the k-th photon too gives 1.0204)");
+        REQUIRE(maps[setting].standardError() < 0.001);  // the power the 0.3% claim needs
+        CHECK(testing::tTestPValue(maps[setting], 1.0) > level);
+    }
+}
+
+TEST_CASE("A2.4 the precomputed global radiance, read at the nearest point as gathering does, keeps the mean (t-test)",
+          "[statistical][A2.4]")
+{
+    // Final gathering reads the radiance precomputed at every 4th photon nearest to where
+    // a ray ends (precomputeGlobalRadiance). On the uniform plane its mean over uniformly
+    // spread reading points must still be (kd / pi) E: points estimated from the whole map
+    // would give 1.02 (the photon counts itself) times 0.98 (nearest points favour sparse
+    // surroundings) at k = 50, and 1.054 at k = 10, where the test runs to see it plainly.
+    // Family-wise false-failure rate 1%.
+    constexpr int kMaps = 24, kPhotons = 20000;
+    constexpr double kSide = 100.0, kIrradiance = kPhotons / (kSide * kSide);
+    const Material floor(MaterialDescription{Vec3(1.0), Vec3(0.0), Vec3(0.0), Vec3(0.0), 1.0});
+    testing::RunningStatistics maps;
+    for (int m = 0; m < kMaps; ++m) {
+        PhotonMap map;
+        map.build(uniformFloorPhotons(testing::testSeed(), 1000 + std::uint64_t(m), kPhotons, kSide, &floor));
+        const PrecomputedRadiance radiance = precomputeGlobalRadiance(map, 4, 1, PhotonLookup{10, 10.0});
+        RandomStream random(testing::testSeed(), 13, std::uint64_t(m));
+        testing::RunningStatistics readings;
+        for (int i = 0; i < 4000; ++i) {
+            const double x = (random.nextDouble() - 0.5) * 80.0, z = (random.nextDouble() - 0.5) * 80.0;
+            readings.add(radiance.at(Vec3(x, 0, z), Vec3(0, 1, 0), 10.0).x);
+        }
+        maps.add(readings.mean * kPi / kIrradiance);
+    }
+    INFO("read radiance / ((kd / pi) E) = " << maps.mean << " +- " << maps.standardError());
+    CHECK(testing::tTestPValue(maps, 1.0) > 0.01);
 }
 
 TEST_CASE("A2.5 final gathering: reflected radiance is kd times the mean gathered radiance (the factor pi)",
