@@ -11,4 +11,10 @@ foreach(mode Bubblewrap User LimitsOnly Describe)
             --work "${CMAKE_CURRENT_BINARY_DIR}/sandbox" ${mode}Tests)
   set_tests_properties("${name}" PROPERTIES LABELS "unit;grader" SKIP_RETURN_CODE 77 TIMEOUT 120)
 endforeach()
+# The bad submissions (fixtures/bad-submissions/): small edits of the reference, made whole.
+add_test(NAME "grader: bad-submission fixtures are one-problem edits of the reference"
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/fixtures/test_bad_submissions.py"
+          --work "${CMAKE_CURRENT_BINARY_DIR}/fixtures")
+set_tests_properties("grader: bad-submission fixtures are one-problem edits of the reference"
+                     PROPERTIES LABELS "unit;grader")
 # ---- end of the sandbox's block ----------------------------------------------------------
