@@ -123,8 +123,10 @@ def _cmake_project(toolchain: dict, student: StudentFiles, src: pathlib.Path, su
     framework = skeleton / "framework"
     prebuilt = [pathlib.Path(p) for p in pathlib.Path(toolchain["referenceObjects"]).read_text().split()]
     by_name = {p.name.removesuffix(".o"): p for p in prebuilt}  # "sampling.cpp" -> its object
-    callers = ["scene.cpp", "ray_tracer.cpp", "integrator_factory.cpp", "photon_integrator.cpp"]
     cpps = [f for f in student.files if f.endswith(".cpp")]
+    # The framework files compiled per solution (they include student headers): whatever the
+    # reference's object library holds besides the student files (skeleton/cmake/caustic_solution.cmake).
+    callers = [name for name in by_name if name not in cpps]
     lines = [
         "cmake_minimum_required(VERSION 3.25)",
         "project(caustic-graded LANGUAGES CXX)",
