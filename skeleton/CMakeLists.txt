@@ -36,3 +36,17 @@ caustic_add_solution(NAME skeleton DIR "${CMAKE_CURRENT_SOURCE_DIR}/student" EXE
 
 # The image statistics and compare-images (shared with the grader).
 add_subdirectory(grading)
+
+# A student's copy checks itself: built on its own, and with Catch2 2 installed, it builds
+# the grader's per-task tests against student/ (tests/CMakeLists.txt) and registers them
+# with ctest, e.g. `ctest --test-dir build -R A1.4`. Inside the course repository the
+# root's tests/ builds the same tests, so they are not registered here a second time.
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  find_package(Catch2 2 QUIET)
+  if(Catch2_FOUND)
+    enable_testing()
+    add_subdirectory(tests)
+  else()
+    message(STATUS "caustic: Catch2 2 not found, so the self-tests are not built (Debian package: catch2)")
+  endif()
+endif()
