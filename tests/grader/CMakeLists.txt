@@ -17,4 +17,21 @@ add_test(NAME "grader: bad-submission fixtures are one-problem edits of the refe
           --work "${CMAKE_CURRENT_BINARY_DIR}/fixtures")
 set_tests_properties("grader: bad-submission fixtures are one-problem edits of the reference"
                      PROPERTIES LABELS "unit;grader")
+# Gradescope (tests/gradescope/): the autograder zip, and the layout run under a temporary
+# root. The layout test uses this build (no second build) and skips until grade can grade.
+set(gradescope "${PROJECT_SOURCE_DIR}/tests/gradescope")
+add_test(NAME "gradescope: the autograder zip holds what setup.sh needs and nothing of build/"
+  COMMAND Python3::Interpreter "${gradescope}/test_gradescope.py" --work "${CMAKE_CURRENT_BINARY_DIR}/gradescope"
+          ZipTests)
+set_tests_properties("gradescope: the autograder zip holds what setup.sh needs and nothing of build/"
+                     PROPERTIES LABELS "unit;grader")
+add_test(NAME "gradescope: setup.sh and run_autograder grade the reference and a broken submission"
+  COMMAND Python3::Interpreter "${gradescope}/test_gradescope.py" --work "${CMAKE_CURRENT_BINARY_DIR}/gradescope"
+          --build "${CMAKE_BINARY_DIR}" LayoutTests)
+set_tests_properties("gradescope: setup.sh and run_autograder grade the reference and a broken submission"
+                     PROPERTIES LABELS "grader" SKIP_RETURN_CODE 77 TIMEOUT 1800)
+add_custom_target(gradescope-zip
+  COMMAND Python3::Interpreter "${gradescope}/tools/make_gradescope_zip.py"
+          --out "${CMAKE_BINARY_DIR}/gradescope/autograder.zip"
+  COMMENT "The Gradescope autograder zip: build/gradescope/autograder.zip" VERBATIM)
 # ---- end of the sandbox's block ----------------------------------------------------------

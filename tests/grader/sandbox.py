@@ -320,7 +320,8 @@ class Sandbox:
                 give(path, uid, gid)
             problem = unreachable(path, uid, gid, write=writable)
             if problem:
-                raise SandboxError(f"the sandbox's user {self._slot.name} cannot reach {path}: {problem}")
+                raise SandboxError(f"the sandbox's user {self._slot.name} cannot reach {path}: {problem} "
+                                   "(make the folders above it mode 0711: searchable, not listable)")
 
     @property
     def isolation(self) -> str:
