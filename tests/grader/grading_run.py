@@ -55,7 +55,7 @@ def _build_output(build) -> tuple[bool, str]:
 
 def _render(program: pathlib.Path, case, seed: int, work: pathlib.Path, isolation: str, threads: int):
     """Runs the submission's trace on the case's scene in the sandbox; returns (RunResult, image or None)."""
-    work.mkdir(parents=True)
+    work.mkdir()
     shutil.copyfile(case.render.scene, work / "scene.ray")
     shutil.copyfile(program, work / "trace")
     (work / "trace").chmod(0o755)
@@ -90,9 +90,9 @@ def _case_output(verdict, note: str | None, run) -> str:
 def _blame_hints(manifest, cases_done: dict, results: Results, student):
     """Adds to failed cases what the other cases tell about where the bug is."""
     by_name = {test["name"]: test for test in results.tests}
-    failed_tasks = {task for case, kind in cases_done.items() if kind != "passed" and case.build == "task"
+    failed_tasks = {task for case, kind in cases_done.values() if kind != "passed" and case.build == "task"
                     for task in case.tasks}
-    for case, kind in cases_done.items():
+    for case, kind in cases_done.values():
         test = by_name.get(case.title)
         if test is None or kind == "passed":
             continue
@@ -133,6 +133,10 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
                             case_dirs)
 
     scratch = pathlib.Path(tempfile.mkdtemp(prefix="caustic-grade-"))
+    # Searchable but not listable: the sandbox's unprivileged user reaches its own folders
+    # below, and cannot list what else is here.
+    scratch.chmod(0o711)
+    (scratch / "runs").mkdir(mode=0o711)
     try:
         progress.update(0, "building")
         build = None
@@ -192,7 +196,7 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
             case_dirs[case.title] = case_dir
             results.add(case.title, case.points if verdict.passed else 0.0, case.points, verdict.passed,
                         _case_output(verdict, note, run), case.visibility, extra)
-            cases_done[case] = verdict.kind
+            cases_done[case.id] = (case, verdict.kind)
             save()
         _blame_hints(manifest, cases_done, results, student)
         save()
