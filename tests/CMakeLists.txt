@@ -44,6 +44,7 @@ caustic_add_test_program(reference-unit SOLUTION reference LABELS unit SOURCES
 caustic_add_test_program(reference-statistical SOLUTION reference LABELS statistical SOURCES
   ${caustic_solution_tests}/solution/test_sampling.cpp
   ${caustic_solution_tests}/solution/test_analytic_scenes.cpp
+  ${caustic_solution_tests}/solution/test_check_scenes.cpp
   ${caustic_solution_tests}/solution/test_photon_mapping.cpp
   ${caustic_solution_tests}/solution/test_photon_consistency.cpp)
 caustic_add_test_program(reference-determinism SOLUTION reference LABELS determinism SOURCES
@@ -144,4 +145,5 @@ set_tests_properties("alternatives: the two-call solution differs from what it c
 caustic_add_test_program(alternative-two-call-lights SOLUTION two-call-lights LABELS statistical SOURCES
   ${caustic_solution_tests}/solution/test_sampling.cpp
   ${caustic_solution_tests}/solution/test_analytic_scenes.cpp
+  ${caustic_solution_tests}/solution/test_check_scenes.cpp
   ${caustic_solution_tests}/solution/test_determinism.cpp)
