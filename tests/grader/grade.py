@@ -22,7 +22,7 @@ HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parents[1] / "skeleton" / "grading"))
 
-from casework import manifest as manifest_module  # noqa: E402
+from casework import manifest as manifest_module, reference_files  # noqa: E402
 import references  # noqa: E402
 
 EXIT_GRADER_CANNOT_RUN = 3
@@ -98,7 +98,7 @@ def main(argv=None) -> int:
         if arguments.require_full_score and results["score"] < results["max_score"]:
             return 1
         return 0
-    except (GraderError, manifest_module.ManifestError, references.StaleReference) as error:
+    except (GraderError, manifest_module.ManifestError, reference_files.StaleReference) as error:
         print(f"grade: {error}", file=sys.stderr)
         return EXIT_GRADER_CANNOT_RUN
 

@@ -15,10 +15,9 @@ import sys
 import tempfile
 import time
 
-from casework import evaluate, report
+from casework import evaluate, reference_files, report
 from casework.progress import ProgressLine
 from casework.results import Results
-import references
 import submission_build
 from sandbox import Limits, Mount, Sandbox, read_output
 
@@ -117,7 +116,7 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
     start = time.monotonic()
     out.mkdir(parents=True, exist_ok=True)
     cases = [c for c in manifest.cases if not arguments.cases or c.id in arguments.cases]
-    locks = {c.render.id: references.verify(manifest, c.render) for c in cases}  # stale: stops before any work
+    locks = {c.render.id: reference_files.verify(manifest, c.render) for c in cases}  # stale: stops before any work
     submission = resolve_submission(submission_name, toolchain)
     student = submission_build.StudentFiles.read(pathlib.Path(toolchain["skeletonDir"]))
     results = Results(out / "results.json", gradescope=arguments.gradescope, extra={
@@ -182,10 +181,10 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
                     verdict = evaluate.failed_run("crashed", f"your program {what}", [])
                 else:
                     shutil.move(str(image), case_dir / "render.exr")
-                    exr, stats = references.files_of(manifest, case.render)
+                    exr, stats = reference_files.files_of(manifest, case.render)
                     comparison = evaluate.run_compare(toolchain["compareImages"], stats, exr, case_dir / "render.exr",
                                                       case.render.units, manifest.case_alpha(),
-                                                      references.threshold_scale(locks[case.render.id]), case_dir)
+                                                      reference_files.threshold_scale(locks[case.render.id]), case_dir)
                     expected_spp = case.render.spp * case.render.passes
                     verdict = evaluate.judge(comparison, case.tasks, expected_spp)
             extra.update(kind=verdict.kind, seconds=round(time.monotonic() - case_start, 2),

@@ -29,17 +29,10 @@ import time
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "skeleton" / "grading"))
 from casework import manifest as manifest_module  # noqa: E402
 from casework.progress import ProgressLine  # noqa: E402
+from casework.reference_files import (LOCK_NAME, StaleReference, files_of, read_lock, sha256,  # noqa: E402,F401
+                                      threshold_scale, verify)
 
-LOCK_NAME = "references.lock.json"
 NORMAL_99 = 2.5758293035489004  # two-sided 1% point of the normal law
-
-
-class StaleReference(Exception):
-    """A reference that does not match the manifest, its scene or its lock."""
-
-
-def sha256(path: pathlib.Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
 def reference_seed(render_id: str, index: int) -> int:
@@ -55,38 +48,11 @@ def _run(argv: list[str], what: str):
     return result
 
 
-def read_lock(folder: pathlib.Path) -> dict:
-    file = folder / LOCK_NAME
-    return json.loads(file.read_text()) if file.is_file() else {}
-
-
 def write_lock(folder: pathlib.Path, lock: dict):
     folder.mkdir(parents=True, exist_ok=True)
     temporary = folder / (LOCK_NAME + ".partial")
     temporary.write_text(json.dumps(lock, indent=1, sort_keys=True) + "\n")
     temporary.replace(folder / LOCK_NAME)
-
-
-def files_of(manifest, render) -> tuple[pathlib.Path, pathlib.Path]:
-    folder = manifest.reference_dir(render)
-    return folder / f"{render.id}.exr", folder / f"{render.id}.stats.json"
-
-
-def verify(manifest, render) -> dict:
-    """The render's lock entry, after checking that its files and settings are current."""
-    exr, stats = files_of(manifest, render)
-    fix = f"regenerate them: build/bin/grade --regenerate-references --assignment {manifest.directory}"
-    entry = read_lock(exr.parent).get(render.id)
-    if entry is None or not exr.is_file() or not stats.is_file():
-        raise StaleReference(f"reference of '{render.id}' is missing in {exr.parent}; {fix}")
-    if entry["fingerprint"] != render.fingerprint(render.scene.read_text()):
-        raise StaleReference(f"reference of '{render.id}' was rendered with other settings or another version of "
-                             f"{render.scene.name}; {fix}")
-    for path, key in ((exr, "exrSha256"), (stats, "statsSha256")):
-        if sha256(path) != entry[key]:
-            raise StaleReference(f"{path} does not match its SHA-256 in {exr.parent / LOCK_NAME} (edited or "
-                                 f"corrupted); {fix}")
-    return entry
 
 
 def _render_reference(toolchain, manifest, render, work: pathlib.Path, jobs: int) -> tuple[list[str], int, list[pathlib.Path]]:
@@ -187,5 +153,3 @@ def regenerate(toolchain: dict, manifest, *, only: list[str] | None = None, jobs
     return summary
 
 
-def threshold_scale(entry: dict) -> float:
-    return float(entry["calibration"]["thresholdScale"])

@@ -66,8 +66,9 @@ def judge(comparison: dict, tasks: tuple, expected_spp: float) -> Verdict:
                             if k in header}
     if missing:
         return Verdict(False, "not implemented",
-                       f"not implemented: {' '.join(missing)} still report 'not implemented' (their stubs are in "
-                       f"place); see handouts/assignment.md",
+                       f"not implemented: {' and '.join(missing)} "
+                       f"{'still reports' if len(missing) == 1 else 'still report'} 'not implemented' (the stub is "
+                       f"in place), so the image cannot be judged; see handouts/assignment.md",
                        ["Delete the task's reportNotImplemented(...) line once you have written it."], statistics)
     if comparison.get("imageProblems"):
         problems = comparison["imageProblems"]

@@ -1,0 +1,112 @@
+#!/usr/bin/env python3
+"""Runs the grader's public test cases on your own build, with the grader's statistics.
+
+From skeleton/, after `cmake --build build`:
+
+    python3 grading/check_public.py                 # every visible test case
+    python3 grading/check_public.py --cases A1.2-soft-shadow A1.3-direct-light
+    python3 grading/check_public.py --seed 42       # the same seed gives the same verdicts
+
+It renders each visible case of ../assignments/monte-carlo/grading.json with build/bin/trace,
+compares the image with the shipped reference using build/bin/compare-images (the very
+program and thresholds the grader uses) and writes out/public-tests/report.html (pictures
+of where and how your image differs) and results.json. One difference from the grader:
+here every case is rendered with all of your files, while the grader builds each task's
+cases with the reference's files for the other tasks. So a bug in A1.1 fails the A1.5
+cases here too; fix the earliest failing task first. The end-to-end cases are the same.
+"""
+from __future__ import annotations
+
+import argparse
+import pathlib
+import secrets
+import shutil
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from casework import evaluate, manifest as manifest_module, report  # noqa: E402
+from casework.progress import ProgressLine  # noqa: E402
+from casework.reference_files import StaleReference, files_of, threshold_scale, verify  # noqa: E402
+from casework.results import Results  # noqa: E402
+
+SKELETON = pathlib.Path(__file__).resolve().parents[1]
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--build", type=pathlib.Path, default=SKELETON / "build", help="your build folder")
+    parser.add_argument("--assignment", type=pathlib.Path, default=SKELETON.parent / "assignments" / "monte-carlo")
+    parser.add_argument("--out", type=pathlib.Path, default=SKELETON / "out" / "public-tests")
+    parser.add_argument("--seed", type=int, help="grading seed (default: a fresh one, printed)")
+    parser.add_argument("--cases", nargs="+", help="only these test case ids")
+    parser.add_argument("--quiet", action="store_true")
+    arguments = parser.parse_args(argv)
+    trace, compare = arguments.build / "bin" / "trace", arguments.build / "bin" / "compare-images"
+    for program in (trace, compare):
+        if not program.is_file():
+            print(f"check_public: {program} is missing: build first (cmake --build {arguments.build})", file=sys.stderr)
+            return 2
+    try:
+        manifest = manifest_module.load(arguments.assignment, include_hidden=False)
+    except manifest_module.ManifestError as error:
+        print(f"check_public: {error}", file=sys.stderr)
+        return 2
+    seed = arguments.seed or secrets.randbelow(manifest_module.REFERENCE_SEED_BASE - 1) + 1
+    cases = [c for c in manifest.cases if c.visibility == "visible" and (not arguments.cases or c.id in arguments.cases)]
+    if not cases:
+        print("check_public: no visible test case matches --cases; the ids are: " +
+              " ".join(c.id for c in manifest.cases if c.visibility == "visible"), file=sys.stderr)
+        return 2
+    out = arguments.out
+    out.mkdir(parents=True, exist_ok=True)
+    results = Results(out / "results.json", gradescope=False, extra={
+        "gradingSeed": str(seed), "familyAlpha": manifest.family_alpha, "caseAlpha": manifest.case_alpha(),
+        "note": "public test cases, rendered with all of your own files"})
+    case_dirs = {}
+    progress = ProgressLine(len(cases), "test case", enabled=not arguments.quiet)
+    start = time.monotonic()
+    for index, case in enumerate(cases):
+        progress.update(index, case.id)
+        case_start = time.monotonic()
+        try:
+            entry = verify(manifest, case.render, fix="the shipped reference does not match its scene or the "
+                           "manifest: get a fresh copy of assignments/ from the course")
+        except StaleReference as error:
+            print(f"check_public: {error}", file=sys.stderr)
+            return 2
+        case_dir = out / "cases" / case.id
+        shutil.rmtree(case_dir, ignore_errors=True)
+        case_dir.mkdir(parents=True)
+        case_seed = manifest.case_seed(seed, case)
+        image = case_dir / "render.exr"
+        run = subprocess.run([str(trace), str(case.render.scene), "-o", str(image)] +
+                             case.render.trace_arguments(case_seed), capture_output=True, text=True,
+                             timeout=case.time_limit * 4)
+        (case_dir / "trace.log").write_text(run.stdout + run.stderr)
+        if run.returncode != 0 or not image.is_file():
+            verdict = evaluate.failed_run("crashed", f"trace exited with status {run.returncode}",
+                                          [run.stderr.strip()[-1500:]])
+        else:
+            exr, stats = files_of(manifest, case.render)
+            comparison = evaluate.run_compare(str(compare), stats, exr, image, case.render.units,
+                                              manifest.case_alpha(), threshold_scale(entry), case_dir)
+            verdict = evaluate.judge(comparison, case.tasks, case.render.spp * case.render.passes)
+        case_dirs[case.title] = case_dir
+        results.add(case.title, case.points if verdict.passed else 0.0, case.points, verdict.passed,
+                    "\n".join([verdict.summary] + verdict.details), case.visibility,
+                    {"kind": verdict.kind, "seed": str(case_seed), "seconds": round(time.monotonic() - case_start, 2),
+                     "statistics": verdict.statistics})
+        results.seconds = time.monotonic() - start
+        results.write()
+        report.write_report(out / "report.html", "caustic: public test cases", results.document(), case_dirs)
+    progress.finish()
+    if not arguments.quiet:
+        print(report.console_table(results.document()))
+        print(f"seed {seed}; report: {out / 'report.html'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
