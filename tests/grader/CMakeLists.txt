@@ -35,3 +35,14 @@ add_custom_target(gradescope-zip
           --out "${CMAKE_BINARY_DIR}/gradescope/autograder.zip"
   COMMENT "The Gradescope autograder zip: build/gradescope/autograder.zip" VERBATIM)
 # ---- end of the sandbox's block ----------------------------------------------------------
+
+# ---- The grader (grade.py, issue 7): fair to the reference, "not implemented" for the ------
+# skeleton, stale references refused, results that survive a kill, batches, self-check agreement.
+foreach(suite ReferenceTests SkeletonTests StaleReferenceTests RobustnessTests)
+  set(name "grader: ${suite}")
+  add_test(NAME "${name}"
+    COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/test_grading.py"
+            --build "${CMAKE_BINARY_DIR}" --work "${CMAKE_CURRENT_BINARY_DIR}/grading" ${suite})
+  set_tests_properties("${name}" PROPERTIES LABELS "grader" TIMEOUT 1800)
+endforeach()
+# ---- end of the grader's block -----------------------------------------------------------

@@ -73,7 +73,12 @@ class BuildResult:
     limit_messages: list  # a build limit that was hit, in words
 
     def program_for(self, group: tuple[str, ...] | None) -> tuple[pathlib.Path | None, str | None]:
-        """The program for a group (None: the submission's own), and a note when it is a fallback."""
+        """The program for a group (None: the submission's own), and a note when it is a fallback.
+
+        A submission whose own files do not build gets no program at all: a course grades
+        programs that compile, so every case then scores 0 with the compiler's reason."""
+        if "own" in self.failed:
+            return None, None
         if group is None:
             return self.programs.get("own"), None
         key = group_key(group)

@@ -1,0 +1,180 @@
+#!/usr/bin/env python3
+"""The grader's own tests: it is fair to a correct solution, it says "not implemented" for the
+skeleton, it refuses stale references, its files survive a kill, batches go on past a bad
+submission, and the student's self-check agrees with it.
+
+    test_grading.py --build BUILD --work DIR [unittest names...]
+
+Each test runs build/bin/grade as a grader would; seeds are fresh unless a test needs two
+runs to agree (then both get the same seed). A fair grader can still, rarely, fail the
+reference: the manifest's family-wise rate is 0.1%, measured in tests/docs/grader.md.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import os
+import pathlib
+import secrets
+import shutil
+import signal
+import subprocess
+import sys
+import time
+import unittest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+ASSIGNMENT = ROOT / "assignments" / "monte-carlo"
+BUILD: pathlib.Path
+WORK: pathlib.Path
+
+
+def grade(*arguments, check=True, timeout=1200):
+    result = subprocess.run([str(BUILD / "bin" / "grade"), "--assignment", str(ASSIGNMENT), "--quiet", *arguments],
+                            capture_output=True, text=True, timeout=timeout)
+    if check and result.returncode != 0:
+        raise AssertionError(f"grade {' '.join(arguments)} exited {result.returncode}:\n{result.stderr}")
+    return result
+
+
+def load(out: pathlib.Path) -> dict:
+    return json.loads((out / "results.json").read_text())
+
+
+def fresh(name: str) -> pathlib.Path:
+    folder = WORK / name
+    shutil.rmtree(folder, ignore_errors=True)
+    folder.parent.mkdir(parents=True, exist_ok=True)
+    return folder
+
+
+class ReferenceTests(unittest.TestCase):
+    def test_reference_scores_full_marks_and_the_self_check_agrees(self):
+        seed = str(secrets.randbelow(1 << 40) + 1)
+        out = fresh("reference")
+        grade("--submission", "reference", "--out", str(out), "--seed", seed)
+        document = load(out)
+        failed = [t["name"] + ": " + t["output"][:300] for t in document["tests"] if t["status"] != "passed"]
+        self.assertEqual(failed, [], f"the reference lost points with seed {seed}")
+        self.assertEqual(document["score"], document["extra_data"]["max_score"])
+        self.assertTrue((out / "report.html").stat().st_size > 10000)
+        # The student's self-check, run on the reference's trace with the same seed, reads the
+        # same statistics: every visible case gives the same z values, bit for bit.
+        student_build = fresh("reference-as-student")
+        (student_build / "bin").mkdir(parents=True)
+        toolchain = json.loads((BUILD / "grading" / "toolchain.json").read_text())
+        shutil.copy(toolchain["traceReference"], student_build / "bin" / "trace")
+        shutil.copy(toolchain["compareImages"], student_build / "bin" / "compare-images")
+        check_out = student_build / "out"
+        result = subprocess.run([sys.executable, str(ROOT / "skeleton" / "grading" / "check_public.py"), "--build",
+                                 str(student_build), "--out", str(check_out), "--seed", seed, "--quiet"],
+                                capture_output=True, text=True, timeout=1200)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        checked = load(check_out)
+        visible = [t for t in document["tests"] if t["visibility"] == "visible" and "seed" in t["extra_data"]]
+        self.assertEqual(len(checked["tests"]), len(visible))
+        for case_dir in (check_out / "cases").iterdir():
+            mine = json.loads((case_dir / "comparison.json").read_text())
+            graders = json.loads((out / "cases" / case_dir.name / "comparison.json").read_text())
+            self.assertEqual(mine["z"], graders["z"], f"{case_dir.name}: the self-check and the grader disagree")
+            self.assertEqual(mine["passed"], graders["passed"])
+
+
+class SkeletonTests(unittest.TestCase):
+    def test_untouched_skeleton_builds_and_every_case_says_not_implemented(self):
+        out = fresh("skeleton")
+        grade("--submission", "skeleton", "--out", str(out))
+        document = load(out)
+        self.assertEqual(document["score"], 0)
+        build, *cases = document["tests"]
+        self.assertEqual(build["status"], "passed", build["output"])
+        for test in cases:
+            self.assertEqual(test["extra_data"]["kind"], "not implemented", test["name"] + ": " + test["output"])
+            self.assertIn("not implemented", test["output"])
+
+
+class StaleReferenceTests(unittest.TestCase):
+    def copy_assignment(self, name: str) -> pathlib.Path:
+        copy = fresh(name) / "assignments" / "monte-carlo"
+        shutil.copytree(ASSIGNMENT, copy)
+        # The hidden cases' include is relative: give the copy the same hidden folder.
+        shutil.copytree(ROOT / "tests" / "grader" / "hidden", copy.parents[1] / "tests" / "grader" / "hidden")
+        return copy
+
+    def assert_refused(self, assignment: pathlib.Path, expected: str):
+        result = subprocess.run([str(BUILD / "bin" / "grade"), "--assignment", str(assignment), "--submission",
+                                 "reference", "--out", str(assignment.parent / "out"), "--quiet"],
+                                capture_output=True, text=True, timeout=120)
+        self.assertEqual(result.returncode, 3, result.stdout + result.stderr)
+        self.assertIn(expected, result.stderr)
+        self.assertIn("--regenerate-references", result.stderr)
+        self.assertEqual(len(result.stderr.strip().splitlines()), 1, "one line says why")
+        self.assertFalse((assignment.parent / "out" / "results.json").exists(), "nothing is graded")
+
+    def test_an_edited_scene_makes_its_reference_stale(self):
+        copy = self.copy_assignment("stale-scene")
+        scene = copy / "scenes" / "soft-shadow.ray"
+        scene.write_text(scene.read_text().replace("emissive = (2, 2, 2)", "emissive = (2.1, 2, 2)"))
+        self.assert_refused(copy, "soft-shadow.path")
+
+    def test_a_tampered_reference_file_is_refused(self):
+        copy = self.copy_assignment("stale-file")
+        stats = copy / "references" / "grading" / "cornell-box.path.stats.json"
+        stats.write_text(stats.read_text().replace("0.", "0.9", 1))
+        self.assert_refused(copy, "SHA-256")
+
+
+class RobustnessTests(unittest.TestCase):
+    def test_results_json_is_valid_after_the_grader_is_killed(self):
+        out = fresh("killed")
+        process = subprocess.Popen([str(BUILD / "bin" / "grade"), "--assignment", str(ASSIGNMENT), "--submission",
+                                    "skeleton", "--out", str(out), "--quiet"], start_new_session=True)
+        deadline = time.monotonic() + 900
+        finished = 0
+        while time.monotonic() < deadline and process.poll() is None:
+            try:
+                finished = len(load(out)["tests"])
+            except (OSError, json.JSONDecodeError) as error:
+                self.fail(f"results.json was unreadable while grading: {error}")
+            if finished >= 3:
+                break
+            time.sleep(0.05)
+        os.killpg(process.pid, signal.SIGKILL)
+        process.wait()
+        self.assertGreaterEqual(finished, 3, "grading did not get far enough to be killed mid-run")
+        document = load(out)  # complete and valid
+        self.assertGreaterEqual(len(document["tests"]), 3)
+
+    def test_batch_grades_every_folder_and_writes_a_summary(self):
+        batch = fresh("batch")
+        shutil.copytree(ROOT / "reference", batch / "in" / "alice")
+        (batch / "in" / "bob-empty").mkdir()
+        broken = batch / "in" / "carol-compile-error"
+        shutil.copytree(ROOT / "reference", broken)
+        (broken / "sampling.cpp").write_text((broken / "sampling.cpp").read_text() + "\nthis is not C++;\n")
+        grade("--batch", str(batch / "in"), "--out", str(batch / "out"), "--jobs", "2", "--cases",
+              "A1.1-diffuse-box", "A1.2-soft-shadow")
+        rows = {row["name"]: row for row in csv.DictReader(open(batch / "out" / "summary.csv"))}
+        self.assertEqual(set(rows), {"alice", "bob-empty", "carol-compile-error"})
+        self.assertEqual(float(rows["alice"]["score"]), float(rows["alice"]["max"]))
+        self.assertEqual(float(rows["bob-empty"]["score"]), 0)
+        self.assertEqual(float(rows["carol-compile-error"]["score"]), 0)
+        carol = load(batch / "out" / "carol-compile-error")
+        self.assertEqual(carol["tests"][0]["status"], "failed")
+        self.assertIn("sampling.cpp", carol["tests"][0]["output"])
+        self.assertIn("error", carol["tests"][0]["output"])
+
+
+def main():
+    global BUILD, WORK
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--build", required=True, type=pathlib.Path)
+    parser.add_argument("--work", required=True, type=pathlib.Path)
+    arguments, rest = parser.parse_known_args()
+    BUILD, WORK = arguments.build.resolve(), arguments.work.resolve()
+    unittest.main(argv=[sys.argv[0]] + rest, verbosity=2)
+
+
+if __name__ == "__main__":
+    main()
