@@ -1,0 +1,285 @@
+#!/usr/bin/env python3
+"""The mutant study: does the grader fail each planted bug, and blame the right task?
+
+    python3 study.py --build BUILD [--assignment A] [--seeds N] [--first-seed S] [--out DIR]
+                     [--seeds-for NAME=N ...] [--control] [NAME ...]
+
+For each mutant (tests/mutants/<name>/, made whole by make_mutant_folders.py) the study
+builds the submission ONCE with the grader's own submission_build, then grades it with N
+grading seeds through the grader's own grading_run.grade_submission, handing it the build
+already made (a stand-in for submission_build.build_submission, set for the call and put
+back after it; the grader's files are not changed). Every render and every verdict is the
+grader's; only the build is shared across seeds, which the verdicts do not depend on.
+
+Only the test cases that can see the mutant are graded: the per-task cases whose task's
+files include the mutated file (the others are built with the reference's copy of it, so
+they are the reference's renders), and the end-to-end cases of its assignment part.
+
+Per mutant it reports: the detection rate (the fraction of seeds in which some case lost
+points) with a 95% Clopper-Pearson interval; which tasks' per-task cases lost points, in
+how many seeds; and whether the blame landed right: the expected task's per-task case
+failed and no per-task case of a task in ANOTHER student file failed. Tasks that share
+the mutated file (A1.3 and A1.5 in material.cpp, A2.2 and A2.3 in photon_tracing.cpp) are
+built together, so they can fail together; the study counts those apart ("same file").
+
+Writes DIR/runs.csv (one row per mutant, seed and case; the study resumes from it when run
+again with the same DIR), DIR/study.csv and DIR/study.md (the table).
+"""
+from __future__ import annotations
+
+import argparse
+import contextlib
+import csv
+import math
+import pathlib
+import shutil
+import sys
+import tempfile
+import time
+import types
+
+HERE = pathlib.Path(__file__).resolve().parent
+ROOT = HERE.parents[1]
+sys.path.insert(0, str(HERE))
+sys.path.insert(0, str(ROOT / "tests" / "grader"))
+sys.path.insert(0, str(ROOT / "skeleton" / "grading"))
+
+import make_mutant_folders as mutants  # noqa: E402
+from casework import manifest as manifest_module  # noqa: E402
+import grading_run  # noqa: E402
+import grade as grade_cli  # noqa: E402
+import references  # noqa: E402
+import submission_build  # noqa: E402
+
+RUN_FIELDS = ["mutant", "seed", "case", "tasks", "build", "kind", "passed", "score", "max_score"]
+
+
+# ---- statistics ---------------------------------------------------------------------------
+
+def _binomial_cdf(k: int, n: int, p: float) -> float:
+    return sum(math.comb(n, i) * p ** i * (1 - p) ** (n - i) for i in range(k + 1))
+
+
+def clopper_pearson(k: int, n: int, confidence: float = 0.95) -> tuple[float, float]:
+    """The exact (conservative) binomial interval for k successes in n trials."""
+    if n == 0:
+        return 0.0, 1.0
+    alpha = 1.0 - confidence
+
+    def solve(predicate):  # bisection for the p where predicate flips from True to False
+        low, high = 0.0, 1.0
+        for _ in range(60):
+            middle = (low + high) / 2
+            low, high = (middle, high) if predicate(middle) else (low, middle)
+        return (low + high) / 2
+
+    lower = 0.0 if k == 0 else solve(lambda p: 1.0 - _binomial_cdf(k - 1, n, p) < alpha / 2)
+    upper = 1.0 if k == n else solve(lambda p: _binomial_cdf(k, n, p) > alpha / 2)
+    return lower, upper
+
+
+# ---- grading with a shared build -------------------------------------------------------------
+
+@contextlib.contextmanager
+def prebuilt(build):
+    """grading_run's build step answers with `build` (made once) for the calls inside."""
+    original = submission_build.build_submission
+    submission_build.build_submission = lambda *args, **kwargs: build
+    try:
+        yield
+    finally:
+        submission_build.build_submission = original
+
+
+def relevant_cases(manifest, student: dict, mutant) -> list:
+    """The case ids that can see a bug in the mutant's file (all cases for the control)."""
+    if mutant is None:
+        return [c.id for c in manifest.cases]
+    own_tasks = set(student[mutant.file])
+    part = mutant.expect.split(".")[0]
+    chosen = []
+    for case in manifest.cases:
+        if case.build == "task" and own_tasks & set(case.tasks):
+            chosen.append(case.id)
+        elif case.build == "submission" and any(t.split(".")[0] == part for t in case.tasks):
+            chosen.append(case.id)
+    return chosen
+
+
+def grade_seeds(toolchain, manifest, name: str, folder: pathlib.Path, seeds: list[int], cases: list[str],
+                scratch: pathlib.Path, log) -> list[dict]:
+    """Builds `folder` once and grades it with each seed; returns the rows of runs.csv."""
+    scratch.mkdir(parents=True, exist_ok=True)
+    scratch.chmod(0o711)  # as grading_run's scratch: the sandbox user may enter, not list
+    start = time.monotonic()
+    build = submission_build.build_submission(toolchain, folder, scratch / "build")
+    log(f"{name}: built in {time.monotonic() - start:.0f} s"
+        + (f"; failed: {sorted(build.failed)}" if build.failed else ""))
+    by_id = {c.id: c for c in manifest.cases}
+    rows = []
+    for seed in seeds:
+        out = scratch / f"seed-{seed}"
+        arguments = types.SimpleNamespace(cases=cases, gradescope=False, isolation="auto", quiet=True, jobs=1)
+        with prebuilt(build):
+            result = grading_run.grade_submission(toolchain, manifest, str(folder), out, seed, arguments)
+        by_title = {c.title: c for c in by_id.values()}
+        for test in result["document"]["tests"]:
+            case = by_title.get(test["name"])
+            if case is None:  # the build's own line
+                continue
+            rows.append({"mutant": name, "seed": seed, "case": case.id, "tasks": " ".join(case.tasks),
+                         "build": case.build, "kind": test["extra_data"].get("kind"),
+                         "passed": int(test["status"] == "passed"), "score": test["score"],
+                         "max_score": test["max_score"]})
+        shutil.rmtree(out, ignore_errors=True)
+        log(f"{name}: seed {seed}: lost {sum(r['max_score'] - r['score'] for r in rows if r['seed'] == seed):g} "
+            f"points ({time.monotonic() - start:.0f} s)")
+    return rows
+
+
+# ---- the summary ----------------------------------------------------------------------------
+
+def summarize(rows: list[dict], student: dict, expected: dict) -> list[dict]:
+    """One row per mutant (and the control): detection, tasks blamed, blame right or not."""
+    task_file = {t: f for f, tasks in student.items() for t in tasks}
+    summary = []
+    for name in sorted({r["mutant"] for r in rows}, key=lambda n: (n != "reference", n)):
+        mine = [r for r in rows if r["mutant"] == name]
+        seeds = sorted({r["seed"] for r in mine})
+        expect = expected.get(name)
+        detected = right = 0
+        failed_tasks: dict[str, int] = {}
+        kinds: dict[str, int] = {}
+        end_to_end = 0
+        for seed in seeds:
+            runs = [r for r in mine if r["seed"] == seed]
+            failed = [r for r in runs if not int(r["passed"])]
+            detected += bool(failed)
+            per_task = {t for r in failed if r["build"] == "task" for t in r["tasks"].split()}
+            end_to_end += any(r["build"] == "submission" for r in failed)
+            for t in per_task:
+                failed_tasks[t] = failed_tasks.get(t, 0) + 1
+            for r in failed:
+                kinds[r["kind"]] = kinds.get(r["kind"], 0) + 1
+            if expect:
+                other_files = {t for t in per_task if task_file[t] != task_file[expect]}
+                right += expect in per_task and not other_files
+        n = len(seeds)
+        low, high = clopper_pearson(detected, n)
+        same_file = sorted(t for t in failed_tasks if expect and t != expect and task_file[t] == task_file[expect])
+        other = sorted(t for t in failed_tasks if expect and task_file[t] != task_file[expect]) if expect else \
+            sorted(failed_tasks)
+        summary.append({
+            "mutant": name, "expect": expect or "(none: control)", "seeds": n, "detected": detected,
+            "detection_rate": round(detected / n, 4) if n else 0.0, "ci95_low": round(low, 4),
+            "ci95_high": round(high, 4), "expected_task_failed": failed_tasks.get(expect, 0) if expect else 0,
+            "blame_right": right if expect else "",
+            "same_file_tasks_failed": " ".join(f"{t}:{failed_tasks[t]}" for t in same_file),
+            "other_tasks_failed": " ".join(f"{t}:{failed_tasks[t]}" for t in other),
+            "end_to_end_failed": end_to_end,
+            "kinds": " ".join(f"{k}:{v}" for k, v in sorted(kinds.items())),
+        })
+    return summary
+
+
+def write_tables(summary: list[dict], out: pathlib.Path):
+    with open(out / "study.csv", "w", newline="") as file:
+        writer = csv.DictWriter(file, fieldnames=list(summary[0]))
+        writer.writeheader()
+        writer.writerows(summary)
+    lines = ["| mutant | expect | seeds | detected | rate (95% CI) | expected task failed | blame right | "
+             "same file failed | other tasks failed | end-to-end failed |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for s in summary:
+        lines.append(f"| {s['mutant']} | {s['expect']} | {s['seeds']} | {s['detected']} | {s['detection_rate']:.2f} "
+                     f"({s['ci95_low']:.2f}-{s['ci95_high']:.2f}) | {s['expected_task_failed']} | {s['blame_right']} | "
+                     f"{s['same_file_tasks_failed'] or '-'} | {s['other_tasks_failed'] or '-'} | "
+                     f"{s['end_to_end_failed']} |")
+    (out / "study.md").write_text("\n".join(lines) + "\n")
+
+
+def read_runs(path: pathlib.Path) -> list[dict]:
+    if not path.is_file():
+        return []
+    with open(path, newline="") as file:
+        return [dict(row, seed=int(row["seed"])) for row in csv.DictReader(file)]
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--build", type=pathlib.Path, help="a build tree holding grading/toolchain.json")
+    parser.add_argument("--toolchain", type=pathlib.Path, help="a toolchain.json (instead of --build)")
+    parser.add_argument("--assignment", type=pathlib.Path, default=ROOT / "assignments" / "monte-carlo")
+    parser.add_argument("--seeds", type=int, default=5, help="grading seeds per mutant (default 5)")
+    parser.add_argument("--seeds-for", nargs="*", default=[], metavar="NAME=N", help="more seeds for some mutants")
+    parser.add_argument("--first-seed", type=int, default=1000, help="the seeds are first-seed, first-seed + 1, ...")
+    parser.add_argument("--control", action="store_true", help="grade the unedited reference too (all cases)")
+    parser.add_argument("--check", action="store_true",
+                        help="exit 1 unless every mutant was detected, and blamed right, in every seed")
+    parser.add_argument("--out", type=pathlib.Path, default=pathlib.Path("mutant-study"))
+    parser.add_argument("names", nargs="*", help="mutants (default: all)")
+    arguments = parser.parse_args(argv)
+    toolchain_file = arguments.toolchain or (arguments.build / "grading" / "toolchain.json" if arguments.build else None)
+    if toolchain_file is None:
+        parser.error("give --build or --toolchain")
+    toolchain = grade_cli.load_toolchain(toolchain_file)
+    manifest = manifest_module.load(arguments.assignment)
+    student = mutants.student_files(pathlib.Path(toolchain["skeletonDir"]))
+    names = (["reference"] if arguments.control else []) + (arguments.names or mutants.names())
+    more = dict(item.split("=") for item in arguments.seeds_for)
+    out = arguments.out.resolve()
+    out.mkdir(parents=True, exist_ok=True)
+    runs_file = out / "runs.csv"
+    rows = read_runs(runs_file)
+    done = {(r["mutant"], r["seed"]) for r in rows}
+    expected = {}
+
+    def log(message):
+        print(f"[{time.strftime('%H:%M:%S')}] {message}", flush=True)
+
+    with tempfile.TemporaryDirectory(prefix="caustic-mutants-") as scratch_name:
+        scratch = pathlib.Path(scratch_name)
+        scratch.chmod(0o711)  # the sandbox's user must reach the build folders below
+        for name in names:
+            mutant = None if name == "reference" else mutants.Mutant.read(name)
+            if mutant:
+                expected[name] = mutant.expect
+            count = int(more.get(name, arguments.seeds))
+            seeds = [s for s in range(arguments.first_seed, arguments.first_seed + count) if (name, s) not in done]
+            if not seeds:
+                continue
+            cases = relevant_cases(manifest, student, mutant)
+            try:
+                for case_id in cases:
+                    case = next(c for c in manifest.cases if c.id == case_id)
+                    references.verify(manifest, case.render)
+            except references.StaleReference as error:
+                log(f"{name}: skipped, a reference is not usable now: {error}")
+                continue
+            folder = mutants.materialize(name, scratch / "submissions", pathlib.Path(toolchain["referenceDir"]))
+            new = grade_seeds(toolchain, manifest, name, folder, seeds, cases, scratch / "work" / name, log)
+            write_header = not runs_file.is_file()
+            with open(runs_file, "a", newline="") as file:
+                writer = csv.DictWriter(file, fieldnames=RUN_FIELDS)
+                if write_header:
+                    writer.writeheader()
+                writer.writerows(new)
+            rows += new
+            shutil.rmtree(scratch / "work" / name, ignore_errors=True)
+    for name in {r["mutant"] for r in rows} - set(expected) - {"reference"}:
+        expected[name] = mutants.Mutant.read(name).expect
+    if rows:
+        summary = summarize(rows, student, expected)
+        write_tables(summary, out)
+        print((out / "study.md").read_text())
+        if arguments.check:
+            missed = [s["mutant"] for s in summary if s["mutant"] != "reference" and
+                      (s["detected"] < s["seeds"] or s["blame_right"] < s["seeds"])]
+            if missed:
+                print("not detected or not blamed right in every seed: " + ", ".join(missed))
+                return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
