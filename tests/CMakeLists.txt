@@ -61,6 +61,7 @@ set_target_properties(ratio-map PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BIN
 # The grader (tests/grader/): build/bin/grade.
 include(grader/grader.cmake)
 add_subdirectory(grader)  # the grader's tests (tests/grader/CMakeLists.txt)
+add_subdirectory(mutants)  # planted bugs it must fail and blame right (tests/mutants/)
 
 # The skeleton students receive: drift from the reference, untouched runs, bit-identity.
 add_subdirectory(skeleton)
