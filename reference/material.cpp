@@ -12,11 +12,13 @@
 // (A2) reuses scatter to bounce photons. The lines of shade that are already written
 // (emission, direct lighting) are framework behaviour: keep them.
 //
-// How it is checked: the grader's tests whose names start with "A1.3" and "A1.5" (in your copy:
-// skeleton/tests/solution/test_analytic_scenes.cpp) render scenes with a known
-// answer: direct light under a square light against its closed form (A1.3); inside a
-// diffuse ball around a point light, radiance kd I / (pi R^2 (1 - kd)); a diffuse ball in a
-// box of emitting walls, radiance kd, with a glass and a mirror ball beside it (A1.5).
+// How it is checked: the grader's tests whose names start with "A1.3" and "A1.5" (in your
+// copy: skeleton/tests/solution/test_analytic_scenes.cpp and test_check_scenes.cpp; run
+// them with `ctest --test-dir build -R "A1.3|A1.5"`) use scenes with a known answer: direct
+// light under a square light, in the penumbra of a large one, and on back faces (a square
+// lit from behind, a sphere from inside) against closed forms (A1.3); inside a diffuse ball
+// around a point light, radiance kd I / (pi R^2 (1 - kd)); a diffuse ball in a box of
+// emitting walls, radiance kd, with a glass and a mirror ball beside it (A1.5).
 #include "material.h"
 
 #include "lights.h"

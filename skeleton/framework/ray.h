@@ -24,15 +24,18 @@ struct Hit {
     const Material* material = nullptr;
     int primitive = -1;  // index of the primitive in Scene::primitives()
 
-    // The normal on the side the ray came from: use it for shading and for spawning
-    // reflected rays; its negation for refracted ones.
+    // The normal on the side the ray came from: use it for every cosine, for mirror
+    // reflection, for cosine-weighted bounces, and as refractDirection's facingNormal.
+    // To start a new ray from the hit, pass hit.normal to spawnRay (below), whichever way
+    // the ray goes: spawnRay works out from the direction which side to nudge it to.
     Vec3 facingNormal() const { return frontFace ? normal : -normal; }
 };
 
 // A ray leaving `position` along `direction`, nudged off the surface so that it cannot hit
-// the surface it starts on again. The nudge goes along the geometric normal, to the side
-// the ray leaves through, and grows with the coordinates' magnitude (floating-point error
-// in a hit point is relative to it).
+// the surface it starts on again. The nudge goes along `normal`, to the side the ray leaves
+// through (so `normal` may point either way: pass hit.normal, for reflected and refracted
+// rays alike), and grows with the coordinates' magnitude (floating-point error in a hit
+// point is relative to it).
 inline Ray spawnRay(const Vec3& position, const Vec3& normal, const Vec3& direction)
 {
     const double magnitude = std::max(1.0, maxComponent(glm::abs(position)));

@@ -80,9 +80,19 @@ add_test(NAME "${name}" COMMAND Python3::Interpreter "${tools}/compare_renders.p
 set_tests_properties("${name}" PROPERTIES LABELS "unit;skeleton" PASS_REGULAR_EXPRESSION "[0-9]+ values differ")
 
 # A student's copy (skeleton/, assignments/, handouts/) configures, builds without a
-# warning, and runs the README's render command. Slow: it compiles the framework again.
-add_test(NAME "skeleton: a student's copy builds on its own without warnings and renders"
+# warning, runs the README's render command, and checks itself: its per-task self-tests fail
+# as not implemented with the stubs, and all pass with the reference's files dropped in.
+# Slow (a few minutes): it compiles the framework and the tests again, and runs them twice.
+set(name "skeleton: a student's copy builds on its own without warnings, renders, and its self-tests fail untouched and pass with the reference's files")
+add_test(NAME "${name}"
   COMMAND Python3::Interpreter "${tools}/build_skeleton_standalone.py" --root "${PROJECT_SOURCE_DIR}"
     --work "${work}/standalone" --generator "${CMAKE_GENERATOR}")
-set_tests_properties("skeleton: a student's copy builds on its own without warnings and renders"
-  PROPERTIES LABELS "slow;skeleton" TIMEOUT 900)
+set_tests_properties("${name}" PROPERTIES LABELS "slow;skeleton" TIMEOUT 1200 FIXTURES_SETUP student_copy)
+
+# Every command of the student-facing docs (skeleton/README.md, handouts/) runs as written in
+# that copy (tiny --spp and --width), so the docs cannot drift from the program.
+set(name "skeleton: every command in the student's README and handouts runs in a student's copy")
+add_test(NAME "${name}"
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/doc_commands.py" --root "${PROJECT_SOURCE_DIR}"
+    --copy "${work}/standalone/s")
+set_tests_properties("${name}" PROPERTIES LABELS "slow;skeleton" TIMEOUT 900 FIXTURES_REQUIRED student_copy)

@@ -1,25 +1,59 @@
 #!/usr/bin/env python3
-"""A student's copy of the skeleton builds on its own, warning-free, and runs as the README says.
+"""A student's copy of the skeleton builds on its own, warning-free, runs as the README says,
+and checks itself: its per-task tests fail until the tasks are written, and pass once they are.
 
     build_skeleton_standalone.py --root REPO --work DIR [--generator NAME]
 
-Copies skeleton/, assignments/ and handouts/ into DIR/s/ (what students receive), then runs
-    cmake -S DIR/s/skeleton -B DIR/s/build && cmake --build DIR/s/build
-and fails on any compiler warning. Finally runs the README's render command from
-DIR/s/skeleton (with a tiny image): build/bin/trace ../assignments/... -o out/cornell.exr.
+1. Copies skeleton/, assignments/ and handouts/ into DIR/s/ (what students receive), runs
+       cmake -S DIR/s/skeleton -B DIR/s/skeleton/build && cmake --build DIR/s/skeleton/build
+   and fails on any compiler warning; then runs the README's render command from
+   DIR/s/skeleton (with a tiny image).
+2. Runs the copy's self-tests (ctest in DIR/s/skeleton/build): there must be tests, and every
+   test whose name starts with a task id (A1.1 ...) must fail and say "not implemented".
+3. Copies the reference's files over the copy's student/ (a finished assignment), rebuilds,
+   warning-free, and runs the self-tests again: every one must pass.
+The copy is left in that finished state, for the docs test (tests/skeleton/doc_commands.py).
 Exit status 0 when all of that works.
 """
 import argparse
 import pathlib
+import re
 import shutil
 import subprocess
 import sys
+import xml.etree.ElementTree as ElementTree
+
+TASK_TEST = re.compile(r"^A[0-9]+\.[0-9]+ ")
 
 
 def run(command, cwd=None, timeout=900):
     print("$ " + " ".join(str(part) for part in command), flush=True)
     result = subprocess.run(command, cwd=cwd, capture_output=True, text=True, timeout=timeout)
     return result.returncode, result.stdout + result.stderr
+
+
+def build(build_dir, what):
+    """Builds; returns an error message, or None."""
+    status, output = run(["cmake", "--build", build_dir, "-j", "2"])
+    warnings = [line for line in output.splitlines() if "warning:" in line]
+    if status != 0:
+        return output + f"FAILED: {what} does not build on its own"
+    if warnings:
+        return output + f"FAILED: {len(warnings)} compiler warnings in {what}'s build"
+    return None
+
+
+def self_tests(build_dir, report):
+    """Runs the copy's ctest; returns {test name: (passed, output)}."""
+    status, output = run(["ctest", "--test-dir", build_dir, "-j", "2", "--output-junit", report], timeout=1200)
+    if not pathlib.Path(report).is_file():
+        print(output)
+        return {}
+    results = {}
+    for case in ElementTree.parse(report).getroot().iter("testcase"):
+        out = case.find("system-out")
+        results[case.get("name")] = (case.get("status") == "run", out.text if out is not None and out.text else "")
+    return results
 
 
 def main():
@@ -36,22 +70,21 @@ def main():
         if (args.root / part).is_dir():
             shutil.copytree(args.root / part, copy / part, ignore=ignore)
 
-    # The student's build dir sits inside the skeleton so that the README's paths hold.
-    build = copy / "skeleton" / "build"
-    configure = ["cmake", "-S", copy / "skeleton", "-B", build]
+    # 1. The student's build dir sits inside the skeleton so that the README's paths hold.
+    build_dir = copy / "skeleton" / "build"
+    configure = ["cmake", "-S", copy / "skeleton", "-B", build_dir]
     if args.generator:
         configure += ["-G", args.generator]
     status, output = run(configure)
     if status != 0:
         print(output + "FAILED: the skeleton does not configure on its own")
         return 1
-    status, output = run(["cmake", "--build", build, "-j", "2"])
-    warnings = [line for line in output.splitlines() if "warning:" in line]
-    if status != 0:
-        print(output + "FAILED: the skeleton does not build on its own")
+    if "self-tests are not built" in output:
+        print(output + "FAILED: Catch2 2 was not found, so the student's copy has no self-tests")
         return 1
-    if warnings:
-        print(output + f"FAILED: {len(warnings)} compiler warnings in the skeleton's build")
+    error = build(build_dir, "the skeleton")
+    if error:
+        print(error)
         return 1
 
     render = ["build/bin/trace", "../assignments/monte-carlo/scenes/cornell-spheres.ray", "-o", "out/cornell.exr",
@@ -60,7 +93,42 @@ def main():
     if status != 0 or not (copy / "skeleton" / "out" / "cornell.png").is_file():
         print(output + "FAILED: the README's render command does not work in the student's copy")
         return 1
-    print(output + "ok: the student's copy builds without warnings and renders")
+    print("ok: the student's copy builds without warnings and renders", flush=True)
+
+    # 2. Untouched: every per-task test fails, and says why.
+    results = self_tests(build_dir, args.work.resolve() / "untouched.xml")
+    task_tests = sorted(name for name in results if TASK_TEST.match(name))
+    if not task_tests:
+        print(f"FAILED: the student's copy registers no per-task tests ({len(results)} tests in all)")
+        return 1
+    passing = [name for name in task_tests if results[name][0]]
+    silent = [name for name in task_tests if not results[name][0] and "not implemented" not in results[name][1]]
+    for name in passing:
+        print(f"  passes with every stub in place: {name}")
+    for name in silent:
+        print(f"  fails without saying 'not implemented': {name}\n{results[name][1]}")
+    if passing or silent:
+        print("FAILED: with the untouched stubs, every per-task test must fail as not implemented")
+        return 1
+    print(f"ok: all {len(task_tests)} per-task tests fail as not implemented in the untouched copy "
+          f"({len(results) - len(task_tests)} other tests)", flush=True)
+
+    # 3. Finished: the reference's files in student/ pass every test.
+    for line in (args.root / "skeleton" / "student-files.txt").read_text().splitlines():
+        if line.strip() and not line.startswith("#"):
+            shutil.copy(args.root / "reference" / line.split()[0], copy / "skeleton" / "student")
+    error = build(build_dir, "the skeleton with the reference's files")
+    if error:
+        print(error)
+        return 1
+    results = self_tests(build_dir, args.work.resolve() / "reference.xml")
+    failing = sorted(name for name, (passed, _) in results.items() if not passed)
+    for name in failing:
+        print(f"  fails with the reference's files: {name}\n{results[name][1]}")
+    if failing or not results:
+        print("FAILED: with the reference's files, every self-test must pass")
+        return 1
+    print(f"ok: with the reference's files all {len(results)} self-tests pass")
     return 0
 
 
