@@ -121,7 +121,7 @@ class StaleReferenceTests(unittest.TestCase):
     def test_a_tampered_reference_file_is_refused(self):
         copy = self.copy_assignment("stale-file")
         stats = copy / "references" / "grading" / "cornell-box.path.stats.json"
-        stats.write_text(stats.read_text().replace("0.", "0.9", 1))
+        stats.write_text(stats.read_text() + " ")  # still valid JSON, other bytes
         self.assert_refused(copy, "SHA-256")
 
 
