@@ -31,3 +31,13 @@ exec python3 \"${CMAKE_CURRENT_LIST_DIR}/grade.py\" --toolchain \"${caustic_grad
 # grade needs these built (it links the prebuilt objects into submissions).
 add_custom_target(grader ALL)
 add_dependencies(grader trace-reference trace compare-images reference-objects caustic_core)
+
+# ---- Opt-in studies of the grader (tests/docs/grader.md) ----------------------------------
+# Fairness: the reference graded with many seeds (about 45 CPU-seconds a seed).
+set(CAUSTIC_FAIRNESS_SEEDS 200 CACHE STRING "grading seeds of the fairness study")
+add_custom_target(fairness-study
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_LIST_DIR}/fairness_study.py"
+          --toolchain "${caustic_grading_dir}/toolchain.json" --assignment "${PROJECT_SOURCE_DIR}/assignments/monte-carlo"
+          --seeds ${CAUSTIC_FAIRNESS_SEEDS} --jobs 2 --out "${CMAKE_BINARY_DIR}/fairness-study"
+  USES_TERMINAL COMMENT "Fairness study: the reference graded with ${CAUSTIC_FAIRNESS_SEEDS} seeds")
+add_dependencies(fairness-study grader)

@@ -1,0 +1,127 @@
+#!/usr/bin/env python3
+"""Fairness study: how often does the grader fail a CORRECT solution?
+
+    fairness_study.py --toolchain BUILD/grading/toolchain.json --assignment assignments/monte-carlo
+                      --seeds 200 [--jobs 2] [--out DIR]
+
+Builds the reference once, as the grader builds a submission, then grades it with many
+grading seeds (every test case, each with its own seed), and reports:
+  - the submissions failed (any case lost points): the measured family-wise false-failure
+    rate, with a 95% Clopper-Pearson interval;
+  - per test case: failures, the largest |z| seen against its threshold;
+  - pooled over all block, region and image tests: how often |z| exceeded 3, 4 and the
+    threshold, against the normal law's rate, which tells whether the tails are calibrated
+    far beyond what a few hundred gradings can show directly.
+Writes DIR/fairness.csv (one row per seed and case) and DIR/fairness.md.
+"""
+from __future__ import annotations
+
+import argparse
+import concurrent.futures
+import csv
+import json
+import math
+import pathlib
+import shutil
+import sys
+import tempfile
+import time
+
+HERE = pathlib.Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+sys.path.insert(0, str(HERE.parents[1] / "skeleton" / "grading"))
+from proportion_interval import clopper_pearson, normal_two_sided_tail  # noqa: E402
+from casework import evaluate, manifest as manifest_module, reference_files  # noqa: E402
+import submission_build  # noqa: E402
+from grading_run import _render  # noqa: E402
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--toolchain", required=True, type=pathlib.Path)
+    parser.add_argument("--assignment", required=True, type=pathlib.Path)
+    parser.add_argument("--seeds", type=int, default=200)
+    parser.add_argument("--first-seed", type=int, default=1_000_001)
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--out", type=pathlib.Path, default=pathlib.Path("fairness-study"))
+    parser.add_argument("--isolation", default="auto")
+    arguments = parser.parse_args()
+    toolchain = json.loads(arguments.toolchain.read_text())
+    manifest = manifest_module.load(arguments.assignment)
+    locks = {c.render.id: reference_files.verify(manifest, c.render) for c in manifest.cases}
+    arguments.out.mkdir(parents=True, exist_ok=True)
+    scratch = pathlib.Path(tempfile.mkdtemp(prefix="caustic-fairness-"))
+    scratch.chmod(0o711)
+    (scratch / "runs").mkdir(mode=0o711)
+    start = time.monotonic()
+    build = submission_build.build_submission(toolchain, pathlib.Path(toolchain["referenceDir"]), scratch / "build",
+                                              isolation=arguments.isolation)
+    student = submission_build.StudentFiles.read(pathlib.Path(toolchain["skeletonDir"]))
+
+    def one(job):
+        seed, case = job
+        group = tuple(sorted({f for t in case.tasks for f in student.group_of(t)}, key=student.files.index)) \
+            if case.build == "task" else None
+        program, _ = build.program_for(group)
+        name = f"{case.id}-{seed}"
+        run, image, problem = _render(program, case, manifest.case_seed(seed, case), scratch / "runs" / name,
+                                      arguments.isolation, 1)
+        if image is None:
+            return seed, case, None, run.describe() + (problem or "")
+        out = scratch / "compare" / name
+        exr, stats = reference_files.files_of(manifest, case.render)
+        comparison = evaluate.run_compare(toolchain["compareImages"], stats, exr, image, case.render.units,
+                                          manifest.case_alpha(), reference_files.threshold_scale(locks[case.render.id]),
+                                          out)
+        shutil.rmtree(scratch / "runs" / name, ignore_errors=True)
+        image.unlink()
+        shutil.rmtree(out, ignore_errors=True)
+        return seed, case, comparison, None
+
+    seeds = [arguments.first_seed + i for i in range(arguments.seeds)]
+    jobs = [(seed, case) for seed in seeds for case in manifest.cases]
+    rows, failures_by_seed = [], {}
+    exceed = {"3": 0, "4": 0, "critical": 0}
+    tests = 0
+    with concurrent.futures.ThreadPoolExecutor(arguments.jobs) as pool:
+        for done, (seed, case, comparison, error) in enumerate(pool.map(one, jobs)):
+            if error:
+                raise SystemExit(f"the reference did not render {case.id} with seed {seed}: {error}")
+            zs = [abs(z) for z in comparison["z"]]
+            tests += len(zs)
+            exceed["3"] += sum(z > 3 for z in zs)
+            exceed["4"] += sum(z > 4 for z in zs)
+            exceed["critical"] += sum(z > comparison["criticalZ"] for z in zs)
+            failures_by_seed.setdefault(seed, []).append(case.id) if not comparison["passed"] else None
+            rows.append({"seed": seed, "case": case.id, "passed": comparison["passed"], "maxAbsZ": round(max(zs), 3),
+                         "criticalZ": round(comparison["criticalZ"], 3)})
+            if done % 50 == 0:
+                print(f"{done + 1} of {len(jobs)} renders, {time.monotonic() - start:.0f} s", file=sys.stderr)
+    shutil.rmtree(scratch, ignore_errors=True)
+    with open(arguments.out / "fairness.csv", "w", newline="") as out:
+        writer = csv.DictWriter(out, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+    failed = len(failures_by_seed)
+    low, high = clopper_pearson(failed, len(seeds))
+    lines = [f"# Fairness study: the reference graded with {len(seeds)} grading seeds", "",
+             f"- {len(manifest.cases)} test cases per grading, family-wise alpha {manifest.family_alpha} "
+             f"(per case {manifest.case_alpha():.3g}); {time.monotonic() - start:.0f} s on {arguments.jobs} jobs",
+             f"- gradings that lost any point: **{failed} of {len(seeds)}** "
+             f"(95% interval {low:.4f} to {high:.4f})",
+             f"- pooled block/region/image tests: {tests}; |z| > 3: {exceed['3']} (normal law: "
+             f"{tests * normal_two_sided_tail(3):.1f}), |z| > 4: {exceed['4']} (normal: "
+             f"{tests * normal_two_sided_tail(4):.2f}), beyond the threshold: {exceed['critical']}", "",
+             "| case | failures | largest abs z | threshold |", "|---|---|---|---|"]
+    for case in manifest.cases:
+        mine = [r for r in rows if r["case"] == case.id]
+        lines.append(f"| {case.id} | {sum(not r['passed'] for r in mine)} | {max(r['maxAbsZ'] for r in mine):.2f} | "
+                     f"{mine[0]['criticalZ']:.2f} |")
+    if failures_by_seed:
+        lines += ["", "Failed gradings: " + "; ".join(f"seed {s}: {', '.join(c)}" for s, c in failures_by_seed.items())]
+    (arguments.out / "fairness.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
