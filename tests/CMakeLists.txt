@@ -68,6 +68,8 @@ add_subdirectory(skeleton)
 
 # Where each method fails: NaN/Inf, fireflies, missing light, leaks (label `stability`).
 add_subdirectory(stability)
+# Charts and handout figures (opt-in target `figures`), the BVH benchmark, the figure-link test.
+include(benchmark/figures.cmake)
 
 # ---- Opt-in: validation against Mitsuba 3 (tests/validation/README.md) -------------------
 # cmake --preset default -DCAUSTIC_VALIDATION=ON && ctest --preset default -L validation

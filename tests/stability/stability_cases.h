@@ -51,7 +51,7 @@ inline std::vector<StabilityCase> stabilityCases()
           {"lit floor", 0, 0, 1, 1,
            [](const Scene&, const Hit* h) { return onFloor(h) && horizontalDistance(h->position, 0, 0) > 0.45; }}},
          "small-light-glass",
-         reference});
+         pathReference(16384)});  // its caustic converges slowly: 16384 spp, about 5% noise there
     MethodSetting photonReference{"photon-reference", "photon", 4, 16, 100000, 800000};
     cases.push_back({"glass-point-light",
                      "a point light inside glass: path tracing renders black, the expected value is missing",
@@ -64,6 +64,10 @@ inline std::vector<StabilityCase> stabilityCases()
                        [](const Scene&, const Hit* h) {
                            return h && h->position.z < 1e-6 && h->position.y > 0.9 && h->position.y < 0.999 &&
                                   std::abs(h->position.x) < 0.1;
+                       }},
+                      {"wall below the band", 0, 0, 1, 1,
+                       [](const Scene&, const Hit* h) {
+                           return h && h->position.z < 1e-6 && h->position.y > 0.6 && h->position.y < 0.85;
                        }},
                       {"wall", 0, 0, 1, 1,
                        [](const Scene&, const Hit* h) { return h && h->position.z < 1e-6 && h->position.y < 0.7; }}},
