@@ -8,8 +8,8 @@
 //       Tests a render of N units against the reference: DIR/comparison.json (the verdict)
 //       and pictures. Exit 0 when the comparison was made, whatever it found.
 //   compare-images diff A.exr B.exr [--block 16] [--alpha 0.01] [--out DIR]
-//       Two renders of one scene (say yours and a shipped reference), block by block, each
-//       with its own variance. A quick look, not the grader's test (see handouts/faq.md).
+//       Two renders of one scene (say yours and a shipped reference), block by block, with
+//       the noise measured on the image of more samples. A quick look (handouts/faq.md).
 #include "comparison_json.h"
 #include "comparison_pictures.h"
 #include "film.h"
@@ -130,7 +130,7 @@ int test(int argc, char** argv)
     return 0;
 }
 
-// The student's quick comparison: each image's own variances, block by block.
+// The student's quick comparison of two images, block by block.
 int diff(int argc, char** argv)
 {
     std::string first, second, outDir;
@@ -146,20 +146,27 @@ int diff(int argc, char** argv)
     const ChannelImage a = readExr(first), b = readExr(second);
     if (const auto problems = imageProblems(a, first, b.width, b.height); !problems.empty())
         throw std::runtime_error(problems.front());
-    ComparisonLayout layout{b.width, b.height, block, {}};
-    // B's statistics with its variance per unit of 1: then A's own variance is added below.
-    const ReferenceStatistics bStats = referenceStatistics(layout, {b}, 1.0);
-    const ReferenceStatistics aStats = referenceStatistics(layout, {a}, 1.0);
-    ReferenceStatistics combined = bStats;
-    for (std::size_t i = 0; i < combined.values.size(); ++i) {
-        // Var(mean_a - mean_b) = Var(mean_a) + Var(mean_b): put the sum in unitVariance with
-        // one unit on each side (units = infinity for b).
-        combined.values[i].unitVariance = aStats.values[i].unitVariance + bStats.values[i].unitVariance;
-        combined.values[i].units = 1e300;
-        combined.values[i].degreesOfFreedom = 1e9;
+    // The noise: one unit's variance from whichever image has more independent units (the
+    // better measured; usually the reference), as the grader does. Each image's own variance
+    // would understate the noise where rare bright paths were not drawn, and a correct
+    // 64-spp render would "differ" from a converged reference in caustic blocks.
+    auto unitsOf = [](const ChannelImage& image) {
+        for (const char* key : {"independentEstimates", "spp"})
+            if (auto found = image.metadata.numbers.find(key); found != image.metadata.numbers.end())
+                return std::max(1.0, found->second);
+        return 1.0;
+    };
+    const double unitsA = unitsOf(a), unitsB = unitsOf(b);
+    const ComparisonLayout layout{b.width, b.height, block, {}};
+    ReferenceStatistics combined = referenceStatistics(layout, {b}, unitsB);  // B's means and units
+    if (unitsA > unitsB) {
+        const ReferenceStatistics fromA = referenceStatistics(layout, {a}, unitsA);
+        for (std::size_t i = 0; i < combined.values.size(); ++i)
+            combined.values[i].unitVariance = fromA.values[i].unitVariance;
     }
     ComparisonSettings settings;
     settings.familyAlpha = alpha;
+    settings.submissionUnits = unitsA;
     const Comparison comparison = compareWithReference(combined, a, settings);
     std::printf("%s vs %s: %dx%d, blocks of %d, Sidak-corrected alpha %.3g -> |z| > %.2f\n", first.c_str(),
                 second.c_str(), a.width, a.height, block, alpha, comparison.criticalZ);

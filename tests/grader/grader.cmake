@@ -41,3 +41,10 @@ add_custom_target(fairness-study
           --seeds ${CAUSTIC_FAIRNESS_SEEDS} --jobs 2 --out "${CMAKE_BINARY_DIR}/fairness-study"
   USES_TERMINAL COMMENT "Fairness study: the reference graded with ${CAUSTIC_FAIRNESS_SEEDS} seeds")
 add_dependencies(fairness-study grader)
+
+# ---- The statistics' own unit tests --------------------------------------------------------
+add_executable(grading-statistics-unit "${CMAKE_CURRENT_LIST_DIR}/test_image_statistics.cpp")
+target_link_libraries(grading-statistics-unit PRIVATE caustic_test_main caustic_grading)
+set_target_properties(grading-statistics-unit PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests")
+catch_discover_tests(grading-statistics-unit TEST_PREFIX "grading-statistics-unit: " EXTRA_ARGS --warn NoTests
+                     PROPERTIES LABELS "unit;grader")
