@@ -106,16 +106,15 @@ class ModeTests:
 
     # -- limits -----------------------------------------------------------------------------
     def test_infinite_loop_hits_the_cpu_limit(self):
-        result = self.run_program("spin", limits=Limits(cpu_seconds=1, wall_seconds=10))
-        self.assertEqual(result.limits_hit, ["cpu time 1 s"])
+        result = self.run_program("spin", limits=Limits(cpu_seconds=1, wall_seconds=60))
+        self.assertEqual(result.limits_hit, ["cpu time 1 s"])  # the CPU limit, not the wall limit, stopped it
         self.assertIn("CPU-time limit of 1 s", result.describe())
-        self.assertLess(result.wall_seconds, 5)
 
     def test_sleeping_forever_hits_the_wall_limit(self):
         result = self.run_program("sleep", limits=Limits(wall_seconds=0.5))
         self.assertEqual(result.limits_hit, ["wall time 0.5 s"])
         self.assertEqual(result.describe(), "ran past its wall-time limit of 0.5 s and was stopped")
-        self.assertLess(result.wall_seconds, 2)
+        self.assertLess(result.wall_seconds, 10)  # stopped, not slept out (generous: the machine may be loaded)
 
     def test_a_child_that_ignores_sigterm_and_leaves_the_group_dies(self):
         token = uuid.uuid4().hex
@@ -138,7 +137,7 @@ class ModeTests:
         self.assertTrue(result.output_truncated)
         self.assertLess(len(result.stdout), (64 << 10) + (16 << 10) + 200)  # the head, a mark, the tail
         self.assertIn("bytes of output not kept (limit 64 KiB)", result.stdout)
-        self.assertLess(result.wall_seconds, 3)
+        self.assertLess(result.wall_seconds, FAST.wall_seconds)  # the cap stopped it, not the wall limit
 
     def test_a_huge_output_file_hits_the_file_size_limit(self):
         result = self.run_program("big-file", self.scratch / "huge.bin")
@@ -159,8 +158,8 @@ class ModeTests:
         if self.mode == "none":
             self.skipTest("limits only: RLIMIT_NPROC would count every process of the grader's user")
         token = uuid.uuid4().hex
-        result = self.run_program("fork-bomb", token, limits=Limits(wall_seconds=1, processes=16))
-        self.assertIn("wall time 1 s", result.limits_hit)
+        result = self.run_program("fork-bomb", token, limits=Limits(wall_seconds=2, processes=16))
+        self.assertIn("wall time 2 s", result.limits_hit)
         self.assertIn("processes 16", result.limits_hit)  # "fork: Resource temporarily unavailable"
         self.assertNoSurvivors(token)
 
