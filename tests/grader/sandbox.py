@@ -295,18 +295,16 @@ class Sandbox:
                 try:
                     done = subprocess.run(command, capture_output=True, timeout=30, pass_fds=(write_fd,),
                                           env={"PATH": "/usr/bin:/bin"}, cwd="/", **self._popen_user(variant))
+                except subprocess.TimeoutExpired:
+                    done = None
+                finally:
                     os.close(write_fd)
-                    report = os.read(read_fd, 4096).decode()
+                report = read_all(read_fd)  # closes it
+                if done is None:
+                    _probe_cache[key] = "bwrap did not finish within 30 s"
+                else:
                     _probe_cache[key] = None if "exit 0" in report else (
                         done.stderr.decode(errors="replace").strip().splitlines() or [f"status {done.returncode}"])[-1]
-                except subprocess.TimeoutExpired:
-                    _probe_cache[key] = "bwrap did not finish within 30 s"
-                finally:
-                    for fd in (read_fd, write_fd):
-                        try:
-                            os.close(fd)
-                        except OSError:
-                            pass
             return _probe_cache[key]
 
     def _prepare_scratch(self) -> None:

@@ -16,6 +16,7 @@ import tempfile
 import time
 import unittest
 import uuid
+from unittest import mock
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -250,7 +251,19 @@ class LimitsOnlyTests(ModeTests, unittest.TestCase):
 
 
 class DescribeTests(unittest.TestCase):
-    """The one-line reasons, without running anything."""
+    """The one-line reasons, and the choice of mode, without running a program."""
+
+    def test_auto_falls_back_and_says_why_where_bwrap_is_missing(self):
+        real_which = shutil.which
+        scratch = Path(tempfile.mkdtemp(dir=WORK))
+        scratch.chmod(0o755)
+        with mock.patch("shutil.which", lambda name, *a, **k: None if name == "bwrap" else real_which(name, *a, **k)):
+            with Sandbox([], scratch / "s") as sandbox:
+                self.assertEqual(sandbox.kind, "user" if ROOT else "none")
+                expected = ("unprivileged user 'caustic-grader" if ROOT else "limits only (not root, no bubblewrap)")
+                self.assertIn(expected, sandbox.isolation)
+                if ROOT:
+                    self.assertIn("bwrap is not installed", sandbox.isolation)
 
     def result(self, **fields):
         base = dict(returncode=0, signal_name=None, limits_hit=[], stdout="", stderr="", output_truncated=False,
