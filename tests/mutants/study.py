@@ -51,6 +51,7 @@ import grade as grade_cli  # noqa: E402
 import references  # noqa: E402
 import submission_build  # noqa: E402
 
+RETRIES, RETRY_SECONDS = 3, 30
 RUN_FIELDS = ["mutant", "seed", "case", "tasks", "build", "kind", "passed", "score", "max_score"]
 
 
@@ -107,8 +108,9 @@ def relevant_cases(manifest, student: dict, mutant) -> list:
 
 
 def grade_seeds(toolchain, manifest, name: str, folder: pathlib.Path, seeds: list[int], cases: list[str],
-                scratch: pathlib.Path, log) -> list[dict]:
-    """Builds `folder` once and grades it with each seed; returns the rows of runs.csv."""
+                scratch: pathlib.Path, log, save) -> list[dict]:
+    """Builds `folder` once and grades it with each seed; hands each seed's rows of runs.csv
+    to `save` as they come, and returns them all."""
     scratch.mkdir(parents=True, exist_ok=True)
     scratch.chmod(0o711)  # as grading_run's scratch: the sandbox user may enter, not list
     start = time.monotonic()
@@ -120,8 +122,17 @@ def grade_seeds(toolchain, manifest, name: str, folder: pathlib.Path, seeds: lis
     for seed in seeds:
         out = scratch / f"seed-{seed}"
         arguments = types.SimpleNamespace(cases=cases, gradescope=False, isolation="auto", quiet=True, jobs=1)
-        with prebuilt(build):
-            result = grading_run.grade_submission(toolchain, manifest, str(folder), out, seed, arguments)
+        for attempt in range(RETRIES + 1):
+            try:
+                with prebuilt(build):
+                    result = grading_run.grade_submission(toolchain, manifest, str(folder), out, seed, arguments)
+                break
+            except OSError as error:  # the grader's build being replaced under us: wait, then again
+                if attempt == RETRIES:
+                    raise
+                log(f"{name}: seed {seed}: {error}; again in {RETRY_SECONDS} s")
+                time.sleep(RETRY_SECONDS)
+        first = len(rows)
         by_title = {c.title: c for c in by_id.values()}
         for test in result["document"]["tests"]:
             case = by_title.get(test["name"])
@@ -132,6 +143,7 @@ def grade_seeds(toolchain, manifest, name: str, folder: pathlib.Path, seeds: lis
                          "passed": int(test["status"] == "passed"), "score": test["score"],
                          "max_score": test["max_score"]})
         shutil.rmtree(out, ignore_errors=True)
+        save(rows[first:])
         log(f"{name}: seed {seed}: lost {sum(r['max_score'] - r['score'] for r in rows if r['seed'] == seed):g} "
             f"points ({time.monotonic() - start:.0f} s)")
     return rows
@@ -205,6 +217,15 @@ def read_runs(path: pathlib.Path) -> list[dict]:
         return [dict(row, seed=int(row["seed"])) for row in csv.DictReader(file)]
 
 
+def append_runs(path: pathlib.Path, rows: list[dict]):
+    write_header = not path.is_file()
+    with open(path, "a", newline="") as file:
+        writer = csv.DictWriter(file, fieldnames=RUN_FIELDS)
+        if write_header:
+            writer.writeheader()
+        writer.writerows(rows)
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--build", type=pathlib.Path, help="a build tree holding grading/toolchain.json")
@@ -257,14 +278,8 @@ def main(argv=None) -> int:
                 log(f"{name}: skipped, a reference is not usable now: {error}")
                 continue
             folder = mutants.materialize(name, scratch / "submissions", pathlib.Path(toolchain["referenceDir"]))
-            new = grade_seeds(toolchain, manifest, name, folder, seeds, cases, scratch / "work" / name, log)
-            write_header = not runs_file.is_file()
-            with open(runs_file, "a", newline="") as file:
-                writer = csv.DictWriter(file, fieldnames=RUN_FIELDS)
-                if write_header:
-                    writer.writeheader()
-                writer.writerows(new)
-            rows += new
+            rows += grade_seeds(toolchain, manifest, name, folder, seeds, cases, scratch / "work" / name, log,
+                                lambda new: append_runs(runs_file, new))
             shutil.rmtree(scratch / "work" / name, ignore_errors=True)
     for name in {r["mutant"] for r in rows} - set(expected) - {"reference"}:
         expected[name] = mutants.Mutant.read(name).expect

@@ -14,8 +14,8 @@ scene as A1.2's, so it must keep its points although lights.cpp is wrong.
 
 False failures: the control fails a correct program with probability at most the case's
 share of the family-wise rate (0.1% / the number of cases, about 6e-5); the three mutants
-are gross (each moves its scene by 20% or more, z far beyond any threshold) and the seed is
-fixed, so the test is deterministic given the build. The full study (label `mutants`,
+are gross (each moves a named region of its scene by 10% to 70%, rejected in 40 to 190 of
+about 200 tests at seed 7) and the seed is fixed, so the test is deterministic given the build. The full study (label `mutants`,
 target `mutant-study`) measures every mutant with many seeds.
 """
 import argparse
@@ -42,7 +42,7 @@ BUILD = WORK = None
 
 def combined_submission(destination: pathlib.Path) -> pathlib.Path:
     """The reference's student files with the three mutants' edits, one per file."""
-    folder = mutants.materialize("reference", destination)
+    folder = mutants.materialize("reference", destination).rename(destination / "three-mutants")
     for name in MUTANTS:
         mutant = mutants.Mutant.read(name)
         path = folder / mutant.file
