@@ -68,9 +68,14 @@ def load_toolchain(path: pathlib.Path) -> dict:
         toolchain = json.loads(path.read_text())
     except FileNotFoundError:
         raise GraderError(f"{path} is missing: build the project first (cmake --build --preset default)")
-    for key in ("traceReference", "compareImages", "traceSkeleton"):
+    for key in ("traceReference", "compareImages", "traceSkeleton", "coreLibrary"):
         if not pathlib.Path(toolchain[key]).is_file():
             raise GraderError(f"{toolchain[key]} is missing: build the project first (cmake --build --preset default)")
+    # Without these, every submission would look like a compile error: say it is the grader's.
+    for key in ("cxxCompiler", "cmake", "makeProgram"):
+        if not os.access(toolchain[key], os.X_OK):
+            raise GraderError(f"{toolchain[key]} (the {key} this build was configured with) is missing or not "
+                              f"executable: install it (README's first command) and configure again")
     return toolchain
 
 
