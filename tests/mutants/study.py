@@ -17,10 +17,12 @@ they are the reference's renders), and the end-to-end cases of its assignment pa
 
 Per mutant it reports: the detection rate (the fraction of seeds in which some case lost
 points) with a 95% Clopper-Pearson interval; which tasks' per-task cases lost points, in
-how many seeds; and whether the blame landed right: the expected task's per-task case
-failed and no per-task case of a task in ANOTHER student file failed. Tasks that share
-the mutated file (A1.3 and A1.5 in material.cpp, A2.2 and A2.3 in photon_tracing.cpp) are
-built together, so they can fail together; the study counts those apart ("same file").
+how many seeds; and in how many seeds the blame landed right: the expected task's per-task
+case failed and no other task's per-task case did (end-to-end cases may fail). Tasks that
+share the mutated file (A1.3 and A1.5 in material.cpp, A2.2 and A2.3 in
+photon_tracing.cpp) are built together, so a bug of one can cost the other's points too;
+"right up to its file" counts the seeds where only tasks of the mutated file failed, the
+expected one among them.
 
 Writes DIR/runs.csv (one row per mutant, seed and case; the study resumes from it when run
 again with the same DIR), DIR/study.csv and DIR/study.md (the table).
@@ -159,7 +161,7 @@ def summarize(rows: list[dict], student: dict, expected: dict) -> list[dict]:
         mine = [r for r in rows if r["mutant"] == name]
         seeds = sorted({r["seed"] for r in mine})
         expect = expected.get(name)
-        detected = right = 0
+        detected = right = right_file = 0
         failed_tasks: dict[str, int] = {}
         kinds: dict[str, int] = {}
         end_to_end = 0
@@ -175,7 +177,8 @@ def summarize(rows: list[dict], student: dict, expected: dict) -> list[dict]:
                 kinds[r["kind"]] = kinds.get(r["kind"], 0) + 1
             if expect:
                 other_files = {t for t in per_task if task_file[t] != task_file[expect]}
-                right += expect in per_task and not other_files
+                right += per_task == {expect}
+                right_file += expect in per_task and not other_files
         n = len(seeds)
         low, high = clopper_pearson(detected, n)
         same_file = sorted(t for t in failed_tasks if expect and t != expect and task_file[t] == task_file[expect])
@@ -185,7 +188,7 @@ def summarize(rows: list[dict], student: dict, expected: dict) -> list[dict]:
             "mutant": name, "expect": expect or "(none: control)", "seeds": n, "detected": detected,
             "detection_rate": round(detected / n, 4) if n else 0.0, "ci95_low": round(low, 4),
             "ci95_high": round(high, 4), "expected_task_failed": failed_tasks.get(expect, 0) if expect else 0,
-            "blame_right": right if expect else "",
+            "blame_right": right if expect else "", "blame_right_file": right_file if expect else "",
             "same_file_tasks_failed": " ".join(f"{t}:{failed_tasks[t]}" for t in same_file),
             "other_tasks_failed": " ".join(f"{t}:{failed_tasks[t]}" for t in other),
             "end_to_end_failed": end_to_end,
@@ -200,11 +203,12 @@ def write_tables(summary: list[dict], out: pathlib.Path):
         writer.writeheader()
         writer.writerows(summary)
     lines = ["| mutant | expect | seeds | detected | rate (95% CI) | expected task failed | blame right | "
-             "same file failed | other tasks failed | end-to-end failed |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "right up to its file | same file failed | other tasks failed | end-to-end failed |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for s in summary:
         lines.append(f"| {s['mutant']} | {s['expect']} | {s['seeds']} | {s['detected']} | {s['detection_rate']:.2f} "
                      f"({s['ci95_low']:.2f}-{s['ci95_high']:.2f}) | {s['expected_task_failed']} | {s['blame_right']} | "
+                     f"{s['blame_right_file']} | "
                      f"{s['same_file_tasks_failed'] or '-'} | {s['other_tasks_failed'] or '-'} | "
                      f"{s['end_to_end_failed']} |")
     (out / "study.md").write_text("\n".join(lines) + "\n")
