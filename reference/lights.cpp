@@ -48,6 +48,21 @@ Radiance PointLight::getAttenuation(const Vec3& P) const
     return intensity / (constantAttenuation + linearAttenuation * d + quadraticAttenuation * d * d);
 }
 
+// <<< solution A1.2 (the two-call pair on top of fix (b))
+namespace {
+// Code that still asks getDirection(P) and then getAttenuation(P) (the original interface,
+// fix (a)) must get both answers from ONE light point, so getDirection keeps the point's
+// whole answer here, per render thread, with the light and the shading point it was drawn
+// for; getAttenuation, asked next about the same light and point, returns its part.
+struct PendingAnswer {
+    const AreaLight* light = nullptr;
+    Vec3 shadingPoint{0.0};
+    LightInformation answer;
+};
+thread_local PendingAnswer pending;
+}  // namespace
+
+// >>>
 AreaLight::AreaLight(const Scene& scene, const Parallelogram& square, const Radiance& emittedRadiance)
     : Light(scene), square(square), emittedRadiance(emittedRadiance)
 {
@@ -56,7 +71,8 @@ AreaLight::AreaLight(const Scene& scene, const Parallelogram& square, const Radi
 Vec3 AreaLight::getDirection(const Vec3& P) const
 {
     // <<< solution A1.2
-    return getAllLightInformation(P).direction;
+    pending = PendingAnswer{this, P, getAllLightInformation(P)};
+    return pending.answer.direction;
     // === stub
     //: // TODO(A1.2): pick a uniform random point of `square` (Parallelogram::pointAt and
     //: // uniform01()), keep it for getAttenuation if you take fix (a), and return the unit
@@ -70,7 +86,9 @@ Vec3 AreaLight::getDirection(const Vec3& P) const
 Radiance AreaLight::getAttenuation(const Vec3& P) const
 {
     // <<< solution A1.2
-    return getAllLightInformation(P).attenuation;
+    if (pending.light != this || pending.shadingPoint != P) return getAllLightInformation(P).attenuation;
+    pending.light = nullptr;  // one answer per getDirection
+    return pending.answer.attenuation;
     // === stub
     //: // TODO(A1.2): what arrives at P from the light point: zero when it is behind the
     //: // emitting face or occluded (scene_.occluded), else the one-sample estimate
