@@ -13,11 +13,16 @@ include(cmake/caustic_solution.cmake)
 
 # Framework files that never call student code.
 add_library(caustic_core STATIC
+  framework/atomic_file.cpp
   framework/camera.cpp
   framework/cli_options.cpp
+  framework/exr_info.cpp
   framework/image_io.cpp
+  framework/interruption.cpp
   framework/material_coefficients.cpp
+  framework/memory_estimate.cpp
   framework/not_implemented.cpp
+  framework/output_files.cpp
   framework/photon_map.cpp
   framework/progress_bar.cpp
   framework/random.cpp
@@ -26,7 +31,8 @@ add_library(caustic_core STATIC
   framework/scene_blocks.cpp
   framework/scene_lexer.cpp
   framework/scene_reader.cpp
-  framework/scene_vocabulary.cpp)
+  framework/scene_vocabulary.cpp
+  framework/terminal_text.cpp)
 target_include_directories(caustic_core PUBLIC framework)
 target_link_libraries(caustic_core
   PUBLIC glm::glm Threads::Threads caustic_warnings

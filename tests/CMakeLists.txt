@@ -36,7 +36,11 @@ caustic_add_test_program(framework-unit SOLUTION reference LABELS unit SOURCES
   framework/test_primitives.cpp
   framework/test_random.cpp
   framework/test_film_and_images.cpp
-  framework/test_photon_map.cpp)
+  framework/test_photon_map.cpp
+  framework/test_camera.cpp
+  framework/test_output_files.cpp
+  framework/test_render_loop.cpp
+  framework/test_scene_checks.cpp)
 
 # The solution's tests, here for the reference; the grader builds them for submissions.
 caustic_add_test_program(reference-unit SOLUTION reference LABELS unit SOURCES
@@ -65,6 +69,9 @@ add_subdirectory(mutants)  # planted bugs it must fail and blame right (tests/mu
 
 # The skeleton students receive: drift from the reference, untouched runs, bit-identity.
 add_subdirectory(skeleton)
+
+# The trace programs at the edges: outputs, signals, numbers, warnings, the command line.
+add_subdirectory(cli)
 
 # Where each method fails: NaN/Inf, fireflies, missing light, leaks (label `stability`).
 add_subdirectory(stability)

@@ -67,7 +67,8 @@ function(caustic_add_solution)
     "${framework}/scene.cpp"
     "${framework}/ray_tracer.cpp"
     "${framework}/integrator_factory.cpp"
-    "${framework}/photon_integrator.cpp")
+    "${framework}/photon_integrator.cpp"
+    "${framework}/scene_checks.cpp")
   target_include_directories(${ARG_NAME}-objects PUBLIC "${dir}" "${fill_in}" "${framework}")
   target_link_libraries(${ARG_NAME}-objects PUBLIC caustic_core caustic_warnings)
 

@@ -7,7 +7,12 @@
 
 namespace caustic {
 
+// Limits that keep every size, index and count in range (see cli_options.cpp).
+inline constexpr int kMaxImageSide = 65536;  // pixels; 16-pixel tiles, indices and EXR stay in int
+inline constexpr int kMaxThreads = 1024;  // more is a typo; the image is the same for any number
+
 struct CommandLine {
+    std::string infoPath;  // --info FILE.exr: print that image's header instead of rendering
     std::string scenePath;
     std::string outputPath;  // .exr; the PNG preview goes beside it
     std::string method = "path";
@@ -28,8 +33,12 @@ struct CommandLine {
 };
 
 // Parses argv. Returns nothing and sets exitCode when the program should stop (after
-// --help: 0; on a usage error: 2, with the message on stderr).
+// --help: 0; on a usage error: 2, with the message on stderr). The exit codes of the trace
+// programs are listed in --help (kExitCodeHelp).
 std::optional<CommandLine> parseCommandLine(int argc, const char* const argv[], const std::string& programName,
                                             int& exitCode);
+
+// What each exit status of a trace program means; --help prints it.
+extern const char* const kExitCodeHelp;
 
 }  // namespace caustic

@@ -9,20 +9,56 @@
 #include <ImfStringAttribute.h>
 #include <png.h>
 
+#include "atomic_file.h"
+
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 namespace caustic {
 
 namespace {
 
-const char* const kMeanChannels[3] = {"R", "G", "B"};
-const char* const kVarianceChannels[3] = {"variance.R", "variance.G", "variance.B"};
+// The channels in the order written: mean, variance of the mean, and the optional count.
+const char* channelName(int c)
+{
+    static const char* const kNames[7] = {"R", "G", "B", "variance.R", "variance.G", "variance.B", "estimates"};
+    return kNames[c];
+}
 
 std::uint8_t toSrgb8(double linear)
 {
     const double clamped = std::clamp(linear, 0.0, 1.0);
     const double encoded = clamped <= 0.0031308 ? 12.92 * clamped : 1.055 * std::pow(clamped, 1.0 / 2.4) - 0.055;
     return static_cast<std::uint8_t>(std::lround(255.0 * encoded));
+}
+
+// Formats a number so that it reads back exactly: "256", "0.1", "3.0000000000000004".
+std::string exactText(double value)
+{
+    char buffer[32];
+    for (int digits = 15; digits <= 17; ++digits) {
+        std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+        if (std::strtod(buffer, nullptr) == value) break;
+    }
+    return buffer;
+}
+
+void writePngBytes(const std::filesystem::path& path, int width, int height, const std::vector<std::uint8_t>& bytes)
+{
+    try {
+        writeFileAtomically(path, [&](const std::filesystem::path& temporary) {
+            png_image image{};
+            image.version = PNG_IMAGE_VERSION;
+            image.width = static_cast<png_uint_32>(width);
+            image.height = static_cast<png_uint_32>(height);
+            image.format = PNG_FORMAT_RGB;
+            if (!png_image_write_to_file(&image, temporary.c_str(), 0, bytes.data(), 0, nullptr))
+                throw std::runtime_error(image.message);
+        });
+    } catch (const std::exception& error) {
+        throw ImageError(path.string() + ": cannot write PNG: " + error.what());
+    }
 }
 
 }  // namespace
@@ -37,35 +73,53 @@ const std::vector<float>& ChannelImage::channel(const std::string& name, const s
     return found->second;
 }
 
-void writeFilmExr(const std::filesystem::path& path, const Film& film, const ImageMetadata& metadata)
+void writeFilmExr(const std::filesystem::path& path, const Film& film, const ImageMetadata& metadata,
+                  bool withEstimateCounts)
 {
     const int w = film.width(), h = film.height();
-    std::vector<float> planes[6];
-    for (auto& plane : planes) plane.resize(std::size_t(w) * h);
-    for (int y = 0; y < h; ++y) {
-        for (int x = 0; x < w; ++x) {
-            const PixelStatistics& pixel = film.pixel(x, y);
-            const Radiance mean = pixel.mean(), variance = pixel.varianceOfMean();
-            for (int c = 0; c < 3; ++c) {
-                planes[c][std::size_t(y) * w + x] = static_cast<float>(mean[c]);
-                planes[3 + c][std::size_t(y) * w + x] = static_cast<float>(variance[c]);
-            }
-        }
-    }
+    const int planeCount = withEstimateCounts ? 7 : 6;
+    // Written in bands of rows, so that writing needs little memory beside the film's own
+    // (a render that filled the memory can still be saved). 64 rows: whole ZIP blocks.
+    constexpr int kRowsPerBand = 64;
+    const int bandRows = std::min(h, kRowsPerBand);
     try {
-        Imf::Header header(w, h);
-        for (const auto& [name, value] : metadata.text) header.insert(name, Imf::StringAttribute(value));
-        for (const auto& [name, value] : metadata.numbers) header.insert(name, Imf::DoubleAttribute(value));
-        Imf::FrameBuffer frameBuffer;
-        for (int c = 0; c < 6; ++c) {
-            const char* name = c < 3 ? kMeanChannels[c] : kVarianceChannels[c - 3];
-            header.channels().insert(name, Imf::Channel(Imf::FLOAT));
-            frameBuffer.insert(name, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(planes[c].data()), sizeof(float),
-                                                sizeof(float) * w));
-        }
-        Imf::OutputFile file(path.c_str(), header);
-        file.setFrameBuffer(frameBuffer);
-        file.writePixels(h);
+        writeFileAtomically(path, [&](const std::filesystem::path& temporary) {
+            std::vector<float> planes[7];
+            for (int c = 0; c < planeCount; ++c) planes[c].resize(std::size_t(w) * bandRows);
+            Imf::Header header(w, h);
+            for (const auto& [name, value] : metadata.text) header.insert(name, Imf::StringAttribute(value));
+            for (const auto& [name, value] : metadata.numbers) {
+                header.insert(name, Imf::DoubleAttribute(value));
+                header.insert(name + kTextCopySuffix, Imf::StringAttribute(exactText(value)));
+            }
+            for (int c = 0; c < planeCount; ++c) header.channels().insert(channelName(c), Imf::Channel(Imf::FLOAT));
+            Imf::OutputFile file(temporary.c_str(), header);
+            for (int y0 = 0; y0 < h; y0 += bandRows) {
+                const int y1 = std::min(h, y0 + bandRows);
+                for (int y = y0; y < y1; ++y) {
+                    for (int x = 0; x < w; ++x) {
+                        const PixelStatistics& pixel = film.pixel(x, y);
+                        const Radiance mean = pixel.mean(), variance = pixel.varianceOfMean();
+                        const std::size_t i = std::size_t(y - y0) * w + x;
+                        for (int c = 0; c < 3; ++c) {
+                            planes[c][i] = static_cast<float>(mean[c]);
+                            planes[3 + c][i] = static_cast<float>(variance[c]);
+                        }
+                        if (withEstimateCounts) planes[6][i] = static_cast<float>(pixel.count);
+                    }
+                }
+                // OpenEXR addresses a slice by absolute row: the base is where row 0 would be.
+                Imf::FrameBuffer frameBuffer;
+                for (int c = 0; c < planeCount; ++c) {
+                    char* base = reinterpret_cast<char*>(planes[c].data()) -
+                                 std::ptrdiff_t(y0) * std::ptrdiff_t(w) * std::ptrdiff_t(sizeof(float));
+                    frameBuffer.insert(channelName(c),
+                                       Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * std::size_t(w)));
+                }
+                file.setFrameBuffer(frameBuffer);
+                file.writePixels(y1 - y0);
+            }
+        });
     } catch (const std::exception& error) {
         throw ImageError(path.string() + ": cannot write OpenEXR file: " + error.what());
     }
@@ -106,24 +160,18 @@ void writePng(const std::filesystem::path& path, int width, int height, const st
 {
     std::vector<std::uint8_t> bytes(rgb.size());
     for (std::size_t i = 0; i < rgb.size(); ++i) bytes[i] = toSrgb8(rgb[i]);
-    png_image image{};
-    image.version = PNG_IMAGE_VERSION;
-    image.width = static_cast<png_uint_32>(width);
-    image.height = static_cast<png_uint_32>(height);
-    image.format = PNG_FORMAT_RGB;
-    if (!png_image_write_to_file(&image, path.c_str(), 0, bytes.data(), 0, nullptr))
-        throw ImageError(path.string() + ": cannot write PNG: " + image.message);
+    writePngBytes(path, width, height, bytes);
 }
 
 void writePngPreview(const std::filesystem::path& path, const Film& film)
 {
-    std::vector<float> rgb(std::size_t(film.width()) * film.height() * 3);
+    std::vector<std::uint8_t> bytes(std::size_t(film.width()) * film.height() * 3);
     for (int y = 0; y < film.height(); ++y)
         for (int x = 0; x < film.width(); ++x) {
             const Radiance mean = film.pixel(x, y).mean();
-            for (int c = 0; c < 3; ++c) rgb[(std::size_t(y) * film.width() + x) * 3 + c] = float(mean[c]);
+            for (int c = 0; c < 3; ++c) bytes[(std::size_t(y) * film.width() + x) * 3 + c] = toSrgb8(float(mean[c]));
         }
-    writePng(path, film.width(), film.height(), rgb);
+    writePngBytes(path, film.width(), film.height(), bytes);
 }
 
 }  // namespace caustic

@@ -2,8 +2,13 @@
 //
 // The OpenEXR file is the result the grader trusts: channels R, G, B hold each pixel's
 // mean linear radiance; variance.R, variance.G, variance.B hold the variance of that mean
-// (estimated from the pixel's independent estimates). The header records how the image was
-// made (scene, spp, seed, method, build id, seconds, ...). The PNG is only a preview.
+// (estimated from the pixel's independent estimates). A channel `estimates` with each
+// pixel's number of independent estimates is added when they are not all the same (an
+// interrupted render, or estimates lost to bad samples). The header records how the image
+// was made (scene, spp, seed, method, build id, seconds, ...). The PNG is only a preview.
+//
+// Both files are written atomically (atomic_file.h): a reader sees the old file or the new
+// one, never half of one.
 #pragma once
 
 #include "film.h"
@@ -21,7 +26,9 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// Header attributes beyond the channels. Numbers are stored as OpenEXR double attributes.
+// Header attributes beyond the channels. Numbers are stored as OpenEXR double attributes,
+// and each also as a string attribute named NAME.text ("256"), for tools that cannot read
+// doubles (the common Python OpenEXR binding reads them as None).
 struct ImageMetadata {
     std::map<std::string, std::string> text;
     std::map<std::string, double> numbers;
@@ -37,7 +44,11 @@ struct ChannelImage {
     const std::vector<float>& channel(const std::string& name, const std::string& file) const;
 };
 
-void writeFilmExr(const std::filesystem::path& path, const Film& film, const ImageMetadata& metadata);
+inline constexpr const char* kTextCopySuffix = ".text";
+
+// withEstimateCounts: add the channel `estimates` (see above).
+void writeFilmExr(const std::filesystem::path& path, const Film& film, const ImageMetadata& metadata,
+                  bool withEstimateCounts = false);
 ChannelImage readExr(const std::filesystem::path& path);
 
 // Writes an 8-bit sRGB PNG of the mean, clamped to [0, 1] (a preview, not data).

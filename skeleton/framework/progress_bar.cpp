@@ -1,7 +1,9 @@
 #include "progress_bar.h"
 
 #include <unistd.h>
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 
 namespace caustic {
 
@@ -10,7 +12,7 @@ ProgressBar::ProgressBar(bool enabled, std::string label)
 {
 }
 
-void ProgressBar::update(double fraction)
+void ProgressBar::update(double fraction, const std::string& stage)
 {
     if (!enabled_) return;
     constexpr int kWidth = 30;
@@ -18,18 +20,25 @@ void ProgressBar::update(double fraction)
     const int filled = static_cast<int>(fraction * kWidth);
     std::string bar(filled, '#');
     bar.resize(kWidth, '.');
+    std::string label = label_;
+    if (!stage.empty()) label += " " + stage;
+    // Padded to the longest line drawn so far, so a shorter line covers a longer one.
+    char line[256];
     if (fraction > 0.0)
-        std::fprintf(stderr, "\r%s [%s] %3.0f%%  %.1fs elapsed, ETA %.1fs   ", label_.c_str(), bar.c_str(),
-                     100.0 * fraction, elapsed, elapsed * (1.0 - fraction) / fraction);
+        std::snprintf(line, sizeof line, "%s [%s] %3.0f%%  %.1fs elapsed, ETA %.1fs", label.c_str(), bar.c_str(),
+                      100.0 * fraction, elapsed, elapsed * (1.0 - fraction) / fraction);
     else
-        std::fprintf(stderr, "\r%s [%s]   0%%  %.1fs elapsed   ", label_.c_str(), bar.c_str(), elapsed);
+        std::snprintf(line, sizeof line, "%s [%s]   0%%  %.1fs elapsed", label.c_str(), bar.c_str(), elapsed);
+    const int length = static_cast<int>(std::strlen(line));
+    longest_ = std::max(longest_, length);
+    std::fprintf(stderr, "\r%-*s", longest_, line);
     std::fflush(stderr);
 }
 
 void ProgressBar::finish()
 {
     if (!enabled_) return;
-    std::fprintf(stderr, "\r%80s\r", "");
+    std::fprintf(stderr, "\r%*s\r", std::max(80, longest_), "");
     std::fflush(stderr);
 }
 

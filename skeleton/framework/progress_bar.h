@@ -12,13 +12,16 @@ class ProgressBar {
 public:
     // Draws nothing unless `enabled` and stderr is a terminal.
     ProgressBar(bool enabled, std::string label);
-    void update(double fraction);  // fraction done, in [0, 1]
+    // fraction done, in [0, 1]; stage, e.g. "pass 2/8, tracing photons", follows the label.
+    void update(double fraction, const std::string& stage = "");
     void finish();  // clears the line
+    bool enabled() const { return enabled_; }
 
 private:
     bool enabled_;
     std::string label_;
     std::chrono::steady_clock::time_point start_;
+    int longest_ = 0;  // characters of the longest line drawn
 };
 
 }  // namespace caustic

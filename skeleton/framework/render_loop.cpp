@@ -6,7 +6,14 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <exception>
+#include <functional>
+#include <limits>
 #include <mutex>
+#include <stdexcept>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -15,12 +22,37 @@ namespace caustic {
 namespace {
 
 constexpr int kTileSize = 16;
+// The EXR stores 32-bit floats: a larger sample would be written as infinity.
+constexpr double kLargestFloat = std::numeric_limits<float>::max();
 
+// Written so that NaN fails too (every comparison with NaN is false).
 bool isValidRadiance(const Radiance& radiance)
 {
-    for (int c = 0; c < 3; ++c)
-        if (!std::isfinite(radiance[c]) || radiance[c] < 0.0) return false;
-    return true;
+    return radiance.x >= 0.0 && radiance.x <= kLargestFloat && radiance.y >= 0.0 && radiance.y <= kLargestFloat &&
+           radiance.z >= 0.0 && radiance.z <= kLargestFloat;
+}
+
+// Whether `a` comes before `b` in (pixel, sample) order; a sample not found comes last.
+bool comesBefore(const BadSample& a, const BadSample& b)
+{
+    if (!b.found()) return a.found();
+    if (!a.found()) return false;
+    if (a.y != b.y) return a.y < b.y;
+    if (a.x != b.x) return a.x < b.x;
+    return a.sampleIndex < b.sampleIndex;
+}
+
+BadSample describeBadSample(int x, int y, std::uint64_t sampleIndex, const Radiance& radiance)
+{
+    BadSample bad{x, y, sampleIndex, 0, radiance.x};
+    for (int c = 0; c < 3; ++c) {
+        if (!(radiance[c] >= 0.0 && radiance[c] <= kLargestFloat)) {
+            bad.channel = c;
+            bad.value = radiance[c];
+            break;
+        }
+    }
+    return bad;
 }
 
 struct TileWork {
@@ -31,13 +63,19 @@ struct TileWork {
     int pass;
 };
 
-// Renders one tile of one pass; returns the number of bad samples.
-std::uint64_t renderTile(const TileWork& work, int tileX, int tileY)
+struct TileTally {
+    std::uint64_t badSamples = 0;
+    BadSample firstBadSample;
+    std::uint64_t cameraSamples = 0;
+};
+
+// Renders one tile of one pass into the film, and adds to the tally.
+void renderTile(const TileWork& work, int tileX, int tileY, TileTally& tally)
 {
     const RenderSettings& s = work.settings;
     const int x1 = std::min(tileX + kTileSize, work.camera.width());
     const int y1 = std::min(tileY + kTileSize, work.camera.height());
-    std::uint64_t badSamples = 0;
+    BadSample tileFirstBad;
     for (int y = tileY; y < y1; ++y) {
         for (int x = tileX; x < x1; ++x) {
             const std::uint64_t pixelIndex = std::uint64_t(y) * work.camera.width() + x;
@@ -58,17 +96,61 @@ std::uint64_t renderTile(const TileWork& work, int tileX, int tileY)
                         sum += radiance;
                         ++good;
                     } else {
-                        ++badSamples;
+                        // Pixels and samples come in increasing order: the tile's first is kept.
+                        ++tally.badSamples;
+                        if (!tileFirstBad.found()) tileFirstBad = describeBadSample(x, y, sampleIndex, radiance);
                     }
                 }
                 if (good > 0) pixel.add(sum / double(good));
             }
         }
     }
-    return badSamples;
+    if (comesBefore(tileFirstBad, tally.firstBadSample)) tally.firstBadSample = tileFirstBad;
+    tally.cameraSamples += std::uint64_t(x1 - tileX) * std::uint64_t(y1 - tileY) * std::uint64_t(s.estimatesPerPass) *
+                           s.samplesPerEstimate;
+}
+
+// Runs `prepare` (the integrator's beginPass) while the calling thread keeps the progress
+// bar moving, so that a long photon-tracing phase shows as such.
+void prepareWithProgress(const std::function<void()>& prepare, ProgressBar& progress, double fraction,
+                         const std::string& stage)
+{
+    std::mutex mutex;
+    std::condition_variable finished;
+    bool done = false;
+    std::exception_ptr failure;
+    std::jthread preparing([&] {
+        try {
+            prepare();
+        } catch (...) {
+            failure = std::current_exception();
+        }
+        std::lock_guard lock(mutex);
+        done = true;
+        finished.notify_one();
+    });
+    std::unique_lock lock(mutex);
+    while (!finished.wait_for(lock, std::chrono::milliseconds(100), [&] { return done; }))
+        progress.update(fraction, stage);
+    lock.unlock();
+    preparing.join();
+    if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace
+
+std::string BadSample::describe() const
+{
+    static const char* const kChannels[3] = {"red", "green", "blue"};
+    char number[32];
+    std::snprintf(number, sizeof number, "%.6g", value);
+    const std::string what = std::isnan(value)   ? "NaN"
+                             : std::isinf(value) ? (value > 0 ? "+infinity" : "-infinity")
+                             : value < 0.0       ? "negative radiance " + std::string(number)
+                                                 : "radiance " + std::string(number) + ", beyond a 32-bit float";
+    return "pixel (" + std::to_string(x) + ", " + std::to_string(y) + "), sample " + std::to_string(sampleIndex) +
+           ": " + what + " in the " + kChannels[channel] + " channel";
+}
 
 int resolveThreadCount(int threads)
 {
@@ -89,42 +171,74 @@ RenderReport render(const Camera& camera, Integrator& integrator, const RenderSe
     std::mutex reportMutex;
     std::atomic<long long> tilesDone{0};
     ProgressBar progress(settings.showProgress, "render");
+    auto stopRequested = [&] { return settings.stop && settings.stop->load(std::memory_order_relaxed); };
+    auto stage = [&](int pass, const std::string& what) {
+        return settings.passes > 1
+                   ? "pass " + std::to_string(pass + 1) + "/" + std::to_string(settings.passes) + ", " + what
+                   : what;
+    };
 
-    for (int pass = 0; pass < settings.passes; ++pass) {
-        integrator.beginPass(pass, threadCount);
+    for (int pass = 0; pass < settings.passes && !stopRequested(); ++pass) {
+        auto prepare = [&] { integrator.beginPass(pass, threadCount); };
+        if (progress.enabled() && !settings.preparationStage.empty())
+            prepareWithProgress(prepare, progress, double(tilesDone.load()) / totalTiles,
+                                stage(pass, settings.preparationStage));
+        else
+            prepare();
+        if (stopRequested()) break;
+        ++report.passesStarted;
+
         const TileWork work{camera, integrator, settings, film, pass};
         std::atomic<int> nextTile{0};
+        std::atomic<bool> abandon{false};  // a worker failed: the others stop too
+        std::exception_ptr failure;
         auto worker = [&]() {
-            std::uint64_t badSamples = 0;
+            TileTally tally;
             RenderCounters& counters = threadCounters();
             const RenderCounters before = counters;
-            for (int tile = nextTile++; tile < tilesPerPass; tile = nextTile++) {
-                badSamples += renderTile(work, (tile % tilesX) * kTileSize, (tile / tilesX) * kTileSize);
-                ++tilesDone;
+            try {
+                for (int tile = nextTile++; tile < tilesPerPass; tile = nextTile++) {
+                    if (stopRequested() || abandon.load(std::memory_order_relaxed)) break;
+                    renderTile(work, (tile % tilesX) * kTileSize, (tile / tilesX) * kTileSize, tally);
+                    ++tilesDone;
+                }
+            } catch (...) {
+                abandon = true;
+                std::lock_guard lock(reportMutex);
+                if (!failure) failure = std::current_exception();
             }
             std::lock_guard lock(reportMutex);
-            report.badSamples += badSamples;
+            report.badSamples += tally.badSamples;
+            if (comesBefore(tally.firstBadSample, report.firstBadSample)) report.firstBadSample = tally.firstBadSample;
+            report.cameraSamples += tally.cameraSamples;
             report.counters.rays += counters.rays - before.rays;
             report.counters.truncatedPaths += counters.truncatedPaths - before.truncatedPaths;
         };
         std::vector<std::jthread> workers;
-        for (int t = 1; t < threadCount; ++t) workers.emplace_back(worker);
+        try {
+            for (int t = 1; t < threadCount; ++t) workers.emplace_back(worker);
+            if (settings.showProgress) workers.emplace_back(worker);
+        } catch (const std::system_error& error) {
+            abandon = true;
+            workers.clear();  // joins the ones that started
+            throw std::runtime_error("cannot start " + std::to_string(threadCount) + " render threads (" +
+                                     error.what() + "); ask for fewer with --threads");
+        }
         if (settings.showProgress) {
             // The calling thread draws the bar; the workers do the rendering.
-            workers.emplace_back(worker);
-            while (nextTile.load() < tilesPerPass) {
-                progress.update(double(tilesDone.load()) / totalTiles);
+            while (nextTile.load() < tilesPerPass && !stopRequested() && !abandon.load()) {
+                progress.update(double(tilesDone.load()) / totalTiles, stage(pass, "rendering"));
                 std::this_thread::sleep_for(std::chrono::milliseconds(100));
             }
         } else {
             worker();
         }
         workers.clear();  // joins
+        if (failure) std::rethrow_exception(failure);
     }
     progress.finish();
 
-    report.cameraSamples = std::uint64_t(camera.width()) * camera.height() * settings.passes *
-                           settings.estimatesPerPass * settings.samplesPerEstimate;
+    report.interrupted = stopRequested() && tilesDone.load() < totalTiles;
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return report;
 }

@@ -6,7 +6,9 @@
 #include "integrator.h"
 #include "render_counters.h"
 
+#include <atomic>
 #include <cstdint>
+#include <string>
 
 namespace caustic {
 
@@ -17,12 +19,34 @@ struct RenderSettings {
     std::uint64_t seed = 0;
     int threads = 0;  // 0: all cores
     bool showProgress = false;  // progress bar with ETA on stderr
+    // When set and it becomes true, no new tile is started: the tiles in flight are
+    // finished and render() returns with `interrupted` (interruption.h sets it on Ctrl-C).
+    const std::atomic<bool>* stop = nullptr;
+    // What integrator.beginPass does, for the progress bar ("tracing photons"); "" when it
+    // does nothing worth showing.
+    std::string preparationStage;
+};
+
+// A sample the film could not take: radiance NaN, infinite, negative, or too large for the
+// EXR's 32-bit floats (above 3.4e38). The first is the one with the lowest (pixel index,
+// sample index), so it is the same for any thread count.
+struct BadSample {
+    int x = -1, y = -1;  // the pixel; -1 when there was none
+    std::uint64_t sampleIndex = 0;  // the sample's index in the pixel (the random stream's key)
+    int channel = 0;  // 0, 1, 2: R, G, B, the first channel that was bad
+    double value = 0.0;  // that channel's value
+
+    bool found() const { return x >= 0; }
+    std::string describe() const;  // "pixel (3, 7), sample 12: NaN in the green channel"
 };
 
 struct RenderReport {
     double seconds = 0.0;
-    std::uint64_t cameraSamples = 0;
-    std::uint64_t badSamples = 0;  // NaN, infinite or negative radiance: counted, left out
+    std::uint64_t cameraSamples = 0;  // the camera samples taken (fewer when interrupted)
+    std::uint64_t badSamples = 0;  // NaN, infinite, negative or too large: counted, left out
+    BadSample firstBadSample;
+    bool interrupted = false;  // settings.stop ended the render early
+    int passesStarted = 0;  // passes whose tiles were (at least partly) rendered
     RenderCounters counters;
 };
 

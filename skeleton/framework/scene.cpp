@@ -5,6 +5,7 @@
 #include "lights.h"
 #include "render_counters.h"
 
+#include <cmath>
 #include <sstream>
 
 namespace caustic {
@@ -59,6 +60,30 @@ Parallelogram worldSquare(const ShapeDescription& shape)
     return Parallelogram(corner, edgeU, edgeV, normal);
 }
 
+// An emissive square must have an area that double precision holds: below about 1e-150 m^2
+// its area() (a length of a cross product, which squares) underflows to 0 and the light
+// would silently be black in every method; and its power, pi * Le * area, must be finite,
+// or photon emission would carry infinite flux.
+void checkAreaLight(const ShapeDescription& shape, const Parallelogram& square)
+{
+    const Vec3 cross = glm::cross(square.edgeU, square.edgeV);
+    const double largest = maxComponent(glm::abs(cross));
+    const double area = largest > 0.0 ? largest * glm::length(cross / largest) : 0.0;  // cannot underflow
+    const double power = kPi * maxComponent(shape.material.emissive) * area;
+    std::ostringstream text;
+    text << locationText(shape.where) << ": this emissive square ";
+    if (!(square.area() > 0.0) || std::abs(square.area() - area) > 1e-9 * area) {
+        text << "is too small for double precision (area about " << area << " m^2, computed as " << square.area()
+             << "); it would emit nothing; make it larger or remove its emissive";
+        throw SceneBuildError(text.str());
+    }
+    if (!std::isfinite(power)) {
+        text << "emits more power than a double holds (pi * emissive * area = pi * "
+             << maxComponent(shape.material.emissive) << " * " << area << " W); make it smaller or dimmer";
+        throw SceneBuildError(text.str());
+    }
+}
+
 }  // namespace
 
 Scene::~Scene() = default;
@@ -78,6 +103,7 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& description)
             scene->sphereMaterials_.push_back(materialIndex);
         } else {
             const Parallelogram square = worldSquare(shape);
+            if (scene->materials_.back().isEmissive()) checkAreaLight(shape, square);
             scene->squares_.push_back(square);
             scene->squareMaterials_.push_back(materialIndex);
         }

@@ -9,6 +9,10 @@ namespace caustic {
 namespace {
 
 constexpr double kEnergyTolerance = 1e-9;  // kd + kr + kt may exceed 1 by rounding only
+// The image stores 32-bit floats: an emitted radiance above this would be infinity in every
+// pixel that sees the light, and a point light's intensity above it overflows wherever it
+// lights a surface within a metre or so. Both are mistakes (the sun is about 2e7 W/(m^2 sr)).
+constexpr double kLargestLight = 3.4028234663852886e38;  // FLT_MAX
 constexpr double kParallelTolerance = 1e-9;
 const char* const kChannels[3] = {"red", "green", "blue"};
 
@@ -41,6 +45,13 @@ MaterialDescription readMaterialBlock(SceneReader& reader, const Token& material
                 reader.fail(start, key + (emissive ? " must be >= 0" : " must be in [0, 1]") +
                                        " in each channel, found " + formatNumber(value[c]) + " in the " + kChannels[c] +
                                        " channel");
+            }
+        }
+        for (int c = 0; c < 3; ++c) {
+            if (emissive && value[c] > kLargestLight) {
+                reader.fail(start, "emissive " + formatNumber(value[c]) + " in the " + kChannels[c] +
+                                       " channel is beyond what the image's 32-bit floats can hold (3.4e38); every "
+                                       "pixel that sees this light would be infinite");
             }
         }
         if (emissive && kind == ShapeKind::Sphere && !isZero(value)) {
@@ -130,6 +141,11 @@ PointLightDescription readPointLightBlock(SceneReader& reader, const Token& keyw
                 if (light.color[c] < 0.0) {
                     reader.fail(start, keyToken.text + " must be >= 0 in each channel, found " +
                                            formatNumber(light.color[c]) + " in the " + kChannels[c] + " channel");
+                }
+                if (light.color[c] > kLargestLight) {
+                    reader.fail(start, keyToken.text + " " + formatNumber(light.color[c]) + " in the " + kChannels[c] +
+                                           " channel is beyond what the image's 32-bit floats can hold (3.4e38); "
+                                           "the surfaces it lights would be infinite");
                 }
             }
         } else {

@@ -57,6 +57,34 @@ std::string printable(const std::string& text)
     return out;
 }
 
+bool isNonAscii(char c)
+{
+    return static_cast<unsigned char>(c) >= 0x80;
+}
+
+// "bytes \xC2\xA0 (U+00A0)": the character at text[0], which is not ASCII. Shown as bytes
+// (a terminal may draw a no-break space or a typographic quote like the real thing), with
+// its code point when the bytes are UTF-8.
+std::string describeNonAscii(std::string_view text)
+{
+    const auto lead = static_cast<unsigned char>(text[0]);
+    const std::size_t length = lead >= 0xF0 ? 4 : lead >= 0xE0 ? 3 : lead >= 0xC0 ? 2 : 1;
+    unsigned codePoint = length == 1 ? 0 : lead & (0x7Fu >> length);
+    bool utf8 = length > 1 && length <= text.size();
+    for (std::size_t k = 1; utf8 && k < length; ++k) {
+        const auto byte = static_cast<unsigned char>(text[k]);
+        utf8 = (byte & 0xC0u) == 0x80u;
+        codePoint = (codePoint << 6) | (byte & 0x3Fu);
+    }
+    std::string description = "bytes " + printable(std::string(text.substr(0, utf8 ? length : 1)));
+    if (utf8) {
+        char buffer[16];
+        std::snprintf(buffer, sizeof buffer, " (U+%04X)", codePoint);
+        description += buffer;
+    }
+    return description;
+}
+
 }  // namespace
 
 std::string describeToken(const Token& token)
@@ -199,6 +227,19 @@ Token SceneLexer::lexToken()
             token.text += current();
             advance();
         }
+        // "caméra" must not read as the unknown word "cam" followed by junk.
+        if (isNonAscii(current())) {
+            const int line = line_, column = column_;
+            const std::string_view rest = text_.substr(pos_);
+            std::string word = token.text;
+            while (pos_ < text_.size() && (isIdentifierChar(current()) || isNonAscii(current()))) {
+                word += current();
+                advance();
+            }
+            fail(line, column,
+                 "the name '" + printable(shorten(word)) + "' has a non-ASCII character here (" +
+                     describeNonAscii(rest) + "): names in a .ray file are ASCII letters, digits and '_'");
+        }
         return token;
     }
 
@@ -218,6 +259,12 @@ Token SceneLexer::lexToken()
         return token;
     }
 
+    if (isNonAscii(c)) {
+        fail(token.line, token.column,
+             "a non-ASCII character (" + describeNonAscii(text_.substr(pos_)) +
+                 ") outside a comment: a .ray file is ASCII outside comments; retype this character (text pasted "
+                 "from a web page or a word processor often brings typographic quotes, dashes or no-break spaces)");
+    }
     // Punctuation, and any other single character: the parser names it in its message.
     token.kind = TokenKind::Symbol;
     token.text = std::string(1, c);

@@ -7,6 +7,7 @@
 
 #include "scene_blocks.h"
 #include "scene_reader.h"
+#include "terminal_text.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -258,12 +259,21 @@ SceneParseError::SceneParseError(const SourceLocation& where, const std::string&
 
 SceneDescription parseSceneText(std::string_view text, const std::string& fileLabel)
 {
+    // Editors on Windows start UTF-8 files with a byte-order mark: skipped, so that line 1
+    // reads as it looks (columns count from after it).
+    constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
+    if (text.substr(0, kUtf8Bom.size()) == kUtf8Bom) text.remove_prefix(kUtf8Bom.size());
+    if (text.substr(0, 2) == "\xFF\xFE" || text.substr(0, 2) == "\xFE\xFF")
+        throw SceneParseError(SourceLocation{fileLabel, 1, 1},
+                              "this file is UTF-16 text (it starts with a UTF-16 byte-order mark); save it as "
+                              "UTF-8 or plain ASCII");
     return Parser(text, fileLabel).parse();
 }
 
 SceneDescription parseSceneFile(const std::filesystem::path& path)
 {
-    const std::string label = path.string();
+    // Messages show the name with control characters escaped (terminal_text.h).
+    const std::string label = printableText(path.string());
     auto cannotOpen = [&](const std::string& reason) {
         return SceneParseError(SourceLocation{label, 0, 0}, "cannot open scene file: " + reason);
     };

@@ -1,18 +1,30 @@
 // The trace programs (trace, trace-reference, and one per submission): read a scene,
 // render it with the chosen method, write the OpenEXR result and a PNG preview.
+//
+// Every exit status means one thing (cli_options.cpp, kExitCodeHelp, printed by --help):
+// 0 written, 1 failed before anything was written, 2 usage error, 3 written elsewhere than
+// -o, 4 interrupted (what was done is written), 5 lost (could not be written anywhere).
 #include "cli_options.h"
+#include "exr_info.h"
 #include "image_io.h"
 #include "integrator_factory.h"
+#include "interruption.h"
+#include "memory_estimate.h"
 #include "not_implemented.h"
+#include "output_files.h"
+#include "ray_tracer.h"
 #include "render_loop.h"
 #include "scene.h"
+#include "scene_checks.h"
 #include "scene_parser.h"
+#include "terminal_text.h"
 
-#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
+#include <new>
 
 #ifndef CAUSTIC_SOLUTION_NAME
 #define CAUSTIC_SOLUTION_NAME "unknown"
@@ -24,34 +36,96 @@
 namespace caustic {
 namespace {
 
-// Width and height from the command line and the camera's aspect ratio.
+enum ExitCode { kWritten = 0, kFailed = 1, kUsage = 2, kRescued = 3, kInterrupted = 4, kLost = 5 };
+
+// What the program is doing, for the message when memory runs out.
+const char* currentPhase = "starting";
+
+// A share of the paths cut at the depth cap above which the image is visibly darker and
+// the render much slower than it should be (cornell-spheres: about 1e-6 of the samples).
+constexpr double kTruncatedShareToWarn = 0.001;
+
+void warn(const std::string& message)
+{
+    std::cerr << printableMessage("caustic: warning: " + message) << '\n';
+}
+
+std::string numberText(double value)
+{
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", value);
+    return buffer;
+}
+
+// Width and height from the command line and the camera's aspect ratio. Messages name only
+// the options that were given.
 void resolveImageSize(const CommandLine& line, const CameraDescription& camera, int& width, int& height)
 {
     const double aspect = camera.aspectRatio;
-    width = line.width.value_or(line.height ? int(std::lround(*line.height * aspect)) : 256);
-    height = line.height.value_or(std::max(1, int(std::lround(width / aspect))));
-    if (camera.aspectRatioGiven && std::abs(double(width) / height - aspect) > 1.0 / std::min(width, height))
-        throw std::runtime_error("--width " + std::to_string(width) + " --height " + std::to_string(height) +
-                                 " does not match the camera's aspectratio " + std::to_string(aspect) +
-                                 "; give only one of them, or change aspectratio in the scene");
+    auto computedSide = [&](double exact, const std::string& origin, const char* dimension) {
+        if (!(exact <= kMaxImageSide + 0.5))
+            throw std::runtime_error(origin + " and the camera's aspectratio " + numberText(aspect) +
+                                     " make the image " + numberText(exact) + " pixels " + dimension + ", more than " +
+                                     std::to_string(kMaxImageSide) +
+                                     ", the largest side caustic renders; give a smaller size, or change "
+                                     "aspectratio in the scene");
+        return std::max(1, int(std::lround(exact)));
+    };
+    const std::string widthOrigin =
+        line.width ? "--width " + std::to_string(*line.width) : std::string("the default width 256");
+    if (line.width)
+        width = *line.width;
+    else if (line.height)
+        width = computedSide(*line.height * aspect, "--height " + std::to_string(*line.height), "wide");
+    else
+        width = 256;
+    height = line.height ? *line.height : computedSide(width / aspect, widthOrigin, "tall");
+    if (camera.aspectRatioGiven && std::abs(double(width) / height - aspect) > 1.0 / std::min(width, height)) {
+        const std::string size = std::to_string(width) + " x " + std::to_string(height);
+        if (line.width && line.height)
+            throw std::runtime_error("--width " + std::to_string(width) + " --height " + std::to_string(height) +
+                                     " does not match the camera's aspectratio " + numberText(aspect) +
+                                     "; give only one of them, or change aspectratio in the scene");
+        throw std::runtime_error("the camera's aspectratio " + numberText(aspect) + " cannot be met by an image of " +
+                                 size + " pixels; change aspectratio in the scene, or give a larger size");
+    }
 }
 
-// Writes the result. Never loses it: if OUT cannot be written, the film goes to a file in
-// the temporary directory instead, and the message says where.
-std::filesystem::path writeResult(const std::filesystem::path& output, const Film& film, const ImageMetadata& metadata)
+// Refuses, with the figures, a render that cannot fit in memory: better now than a
+// bad_alloc (or the kernel's OOM killer) after minutes of work.
+void requireMemory(double bytes, const std::string& what)
 {
-    try {
-        if (output.has_parent_path()) std::filesystem::create_directories(output.parent_path());
-        writeFilmExr(output, film, metadata);
-        return output;
-    } catch (const std::exception& error) {
-        const auto rescue =
-            std::filesystem::temp_directory_path() / ("caustic-rescued-" + std::to_string(getpid()) + ".exr");
-        std::cerr << "caustic: " << error.what() << "\n  the render is saved instead as " << rescue
-                  << "\n  fix: choose a writable output path with -o\n";
-        writeFilmExr(rescue, film, metadata);
-        return rescue;
-    }
+    const auto available = availableMemoryBytes();
+    if (!available || bytes <= 0.9 * double(*available)) return;
+    throw std::runtime_error(what + " needs about " + formatBytes(bytes) + " of memory, and about " +
+                             formatBytes(double(*available)) + " is available");
+}
+
+// Film-wide facts for the header: are the variances known, do the counts differ?
+struct FilmSummary {
+    std::uint32_t fewestEstimates = std::numeric_limits<std::uint32_t>::max();
+    std::uint32_t mostEstimates = 0;
+    long long varianceOverflows = 0;  // pixels whose variance is beyond a 32-bit float
+};
+
+FilmSummary summarise(const Film& film)
+{
+    FilmSummary summary;
+    for (int y = 0; y < film.height(); ++y)
+        for (int x = 0; x < film.width(); ++x) {
+            const PixelStatistics& pixel = film.pixel(x, y);
+            summary.fewestEstimates = std::min(summary.fewestEstimates, pixel.count);
+            summary.mostEstimates = std::max(summary.mostEstimates, pixel.count);
+            if (maxComponent(pixel.varianceOfMean()) > std::numeric_limits<float>::max()) ++summary.varianceOverflows;
+        }
+    return summary;
+}
+
+std::string joined(const std::vector<std::string>& lines)
+{
+    std::string text;
+    for (const std::string& line : lines) text += (text.empty() ? "" : "\n") + line;
+    return text;
 }
 
 int run(int argc, char** argv)
@@ -60,15 +134,50 @@ int run(int argc, char** argv)
     int exitCode = 0;
     const auto line = parseCommandLine(argc, argv, programName, exitCode);
     if (!line) return exitCode;
+    if (!line->infoPath.empty()) {
+        currentPhase = "reading the image";
+        std::cout << describeExr(line->infoPath);
+        return kWritten;
+    }
+    if (const std::string problem = outputPathProblem(line->outputPath, line->scenePath); !problem.empty()) {
+        std::cerr << printableText(programName) << ": " << printableText(problem) << '\n';
+        return kUsage;
+    }
 
+    currentPhase = "reading the scene";
+    std::error_code sizeError;
+    if (const auto bytes = std::filesystem::file_size(line->scenePath, sizeError); !sizeError)
+        requireMemory(double(bytes) * 24.0, "reading " + printableText(line->scenePath) + " (" +
+                                                formatBytes(double(bytes)) + ")");  // measured: ~20 bytes a byte
     const SceneDescription description = parseSceneFile(line->scenePath);
+    checkSceneForMethod(description, line->method);
+    currentPhase = "building the scene";
     const std::unique_ptr<Scene> scene = Scene::build(description);
     int width = 0, height = 0;
     resolveImageSize(*line, description.camera, width, height);
+    requireMemory(double(filmMemoryBytes(width, height)),
+                  "an image of " + std::to_string(width) + " x " + std::to_string(height) + " pixels");
     const Camera camera(description.camera, width, height);
 
     const MethodPlan plan = planMethod(*line);
+    const int threads = resolveThreadCount(line->threads);
+    // A pilot of a few thousand photons costs milliseconds; only worth it for large maps.
+    if (line->method == "photon" && double(line->globalPhotons + line->causticPhotons) * 500.0 > 1e9)
+        requireMemory(photonMemoryEstimate(*scene, line->globalPhotons, line->causticPhotons, line->seed, threads) +
+                          double(filmMemoryBytes(width, height)),
+                      "--global-photons " + std::to_string(line->globalPhotons) + " --caustic-photons " +
+                          std::to_string(line->causticPhotons) + " (the photon maps of a pass, and the image)");
     std::unique_ptr<Integrator> integrator = makeIntegrator(*line, *scene);
+    const double independentEstimates = double(plan.passes) * plan.estimatesPerPass;
+
+    std::vector<std::string> warnings = sceneWarnings(description, *scene, line->method);
+    if (independentEstimates < 2)
+        warnings.push_back("each pixel gets one independent estimate (" +
+                           std::string(line->method == "photon" || plan.passes > 1 ? "--passes 1" : "--spp 1") +
+                           "), so its variance is unknown, not zero: the variance channels hold 0 and the header says "
+                           "varianceKnown = 0, which a grader refuses; use at least 2");
+    for (const std::string& warning : warnings) warn(warning);
+
     RenderSettings settings;
     settings.passes = plan.passes;
     settings.estimatesPerPass = plan.estimatesPerPass;
@@ -76,9 +185,40 @@ int run(int argc, char** argv)
     settings.seed = line->seed;
     settings.threads = line->threads;
     settings.showProgress = !line->quiet;
+    settings.stop = &interruptRequested();
+    if (line->method == "photon") settings.preparationStage = "tracing photons";
 
+    currentPhase = "allocating the image";
     Film film(width, height);
+    installInterruptHandlers();
+    currentPhase = "rendering";
     const RenderReport report = render(camera, *integrator, settings, film);
+
+    const FilmSummary summary = summarise(film);
+    // Unknown with fewer than 2 estimates, and where a float cannot hold the variance.
+    const bool varianceKnown = summary.fewestEstimates >= 2 && summary.varianceOverflows == 0;
+    const double truncatedShare =
+        report.cameraSamples > 0 ? double(report.counters.truncatedPaths) / double(report.cameraSamples) : 0.0;
+    std::vector<std::string> renderWarnings;  // what the render showed
+    if (truncatedShare > kTruncatedShareToWarn)
+        renderWarnings.push_back(
+            std::to_string(report.counters.truncatedPaths) + " paths (" + numberText(100.0 * truncatedShare) +
+            "% of the " + std::to_string(report.cameraSamples) + " camera samples) were cut at the depth cap of " +
+            std::to_string(RayTracer::kMaxDepth) +
+            " bounces: their light is missing and the render is slow; is the camera or a light "
+            "inside a closed mirror or glass object? (truncatedPaths in the header)");
+    if (report.badSamples > 0)
+        renderWarnings.push_back(
+            std::to_string(report.badSamples) +
+            " samples had NaN, infinite or negative radiance, or radiance beyond a 32-bit float; they "
+            "were left out of the image (badSamples in the header); the first: " +
+            report.firstBadSample.describe() + " (seed " + std::to_string(line->seed) + ")");
+    if (summary.varianceOverflows > 0)
+        renderWarnings.push_back(std::to_string(summary.varianceOverflows) +
+                                 " pixels have a variance beyond a 32-bit float: it is stored as infinity, and the "
+                                 "header says varianceKnown = 0");
+    for (const std::string& warning : renderWarnings) warn(warning);
+    warnings.insert(warnings.end(), renderWarnings.begin(), renderWarnings.end());
 
     ImageMetadata metadata;
     metadata.text["scene"] = line->scenePath;
@@ -87,38 +227,84 @@ int run(int argc, char** argv)
     metadata.text["buildId"] = CAUSTIC_BUILD_ID;
     metadata.text["seed"] = std::to_string(line->seed);  // text: a double would round 64-bit seeds
     metadata.numbers["spp"] = double(plan.passes) * plan.estimatesPerPass * plan.samplesPerEstimate;
-    metadata.numbers["independentEstimates"] = double(plan.passes) * plan.estimatesPerPass;
+    metadata.numbers["independentEstimates"] = independentEstimates;
     metadata.numbers["passes"] = plan.passes;
     metadata.numbers["renderSeconds"] = report.seconds;
     metadata.numbers["badSamples"] = double(report.badSamples);
     metadata.numbers["truncatedPaths"] = double(report.counters.truncatedPaths);
+    metadata.numbers["cameraSamples"] = double(report.cameraSamples);
+    // 0 when some pixel has fewer than 2 independent estimates, or a variance beyond a float.
+    metadata.numbers["varianceKnown"] = varianceKnown ? 1.0 : 0.0;
+    // 1 when a signal stopped the render: pixels differ in their counts (channel estimates).
+    metadata.numbers["interrupted"] = report.interrupted ? 1.0 : 0.0;
+    if (report.firstBadSample.found()) metadata.text["firstBadSample"] = report.firstBadSample.describe();
+    if (!warnings.empty()) metadata.text["warnings"] = joined(warnings);
     for (const auto& [name, value] : integrator->parameters()) metadata.numbers[name] = value;
     // The skeleton's stubs that this render reached: the grader reads "not implemented" here.
     std::string notImplemented;
     for (const std::string& task : notImplementedTasks()) notImplemented += (notImplemented.empty() ? "" : " ") + task;
     if (!notImplemented.empty()) metadata.text["notImplemented"] = notImplemented;
 
-    const std::filesystem::path exrPath = writeResult(line->outputPath, film, metadata);
-    const bool rescued = exrPath != std::filesystem::path(line->outputPath);
-    std::filesystem::path pngPath = exrPath;
-    pngPath.replace_extension(".png");
-    writePngPreview(pngPath, film);
-
-    if (report.badSamples > 0)
-        std::cerr << "caustic: warning: " << report.badSamples
-                  << " samples had NaN, infinite or negative radiance; they were left out of the image "
-                     "(the count is in the EXR header as badSamples)\n";
     // Even with --quiet: a stub's black is not a result.
-    if (const std::string summary = notImplementedSummary(); !summary.empty())
-        std::cerr << "caustic: " << summary << '\n';
-    if (!line->quiet) {
-        std::printf("%s: %s, %dx%d, %s, %g spp in %.2f s (%.2f M samples/s, %.2f M rays/s)\n", programName.c_str(),
-                    line->scenePath.c_str(), width, height, line->method.c_str(), metadata.numbers["spp"],
-                    report.seconds, report.cameraSamples / report.seconds * 1e-6,
-                    report.counters.rays / report.seconds * 1e-6);
-        std::printf("  wrote %s\n  wrote %s\n", exrPath.c_str(), pngPath.c_str());
+    if (const std::string summaryLine = notImplementedSummary(); !summaryLine.empty())
+        std::cerr << "caustic: " << summaryLine << '\n';
+
+    if (report.interrupted && report.cameraSamples == 0) {
+        std::cerr << "caustic: interrupted before any tile was rendered: nothing was written, and "
+                  << printableText(line->outputPath) << " was left as it was\n";
+        return kInterrupted;
     }
-    return rescued ? 3 : 0;  // 3: the image is safe, but not where it was asked for
+    currentPhase = "writing the image";
+    WrittenResult written;
+    try {
+        written = writeResult(
+            line->outputPath, film, metadata,
+            summary.fewestEstimates != summary.mostEstimates || summary.mostEstimates != independentEstimates);
+    } catch (const ResultLostError& error) {
+        std::cerr << printableMessage(std::string("caustic: ") + error.what()) << '\n';
+        return kLost;
+    }
+    // Said only now that it has happened.
+    if (written.rescued)
+        std::cerr << printableMessage("caustic: " + written.outputError) << "\n  the render is saved instead as "
+                  << printableText(written.exr.string()) << "\n  fix: choose a writable output path with -o\n";
+    if (!written.pngError.empty())
+        warn(written.pngError + "; only the preview is missing: the result, " + written.exr.string() + ", was written");
+    if (report.interrupted)
+        std::cerr << "caustic: the render was interrupted after " << report.cameraSamples << " of "
+                  << std::uint64_t(double(width) * height * metadata.numbers["spp"])
+                  << " camera samples; the image holds what was done (interrupted = 1 in the header, each "
+                     "pixel's number of estimates in the channel 'estimates')\n";
+
+    if (!line->quiet) {
+        const std::string samples = plan.passes > 1
+                                        ? std::to_string(plan.passes) + " passes x " +
+                                              std::to_string(plan.samplesPerEstimate * plan.estimatesPerPass) + " spp"
+                                        : numberText(metadata.numbers["spp"]) + " spp";
+        const std::string rays = line->method == "photon" ? "M rays/s: camera, shadow and gathering rays; photon "
+                                                            "tracing is not counted"
+                                                          : "M rays/s";
+        std::printf("%s: %s, %dx%d, %s, %s in %.2f s (%.2f M samples/s, %.2f %s)\n", printableText(programName).c_str(),
+                    printableText(line->scenePath).c_str(), width, height, line->method.c_str(), samples.c_str(),
+                    report.seconds, double(report.cameraSamples) / report.seconds * 1e-6,
+                    double(report.counters.rays) / report.seconds * 1e-6, rays.c_str());
+        const auto parameters = integrator->parameters();
+        auto parameter = [&](const char* name) {
+            const auto found = parameters.find(name);
+            return found == parameters.end() ? std::string("?") : numberText(found->second);
+        };
+        if (line->method == "photon")
+            std::printf(
+                "  photons per pass: %s global and %s caustic emitted; stored in the last pass: %s global, %s "
+                "caustic; photon tracing took %.2f s of the %.2f s\n",
+                parameter("globalPhotons").c_str(), parameter("causticPhotons").c_str(),
+                parameter("storedGlobalPhotonsLastPass").c_str(), parameter("storedCausticPhotonsLastPass").c_str(),
+                parameters.count("photonSeconds") ? parameters.at("photonSeconds") : 0.0, report.seconds);
+        std::printf("  wrote %s\n", printableText(written.exr.string()).c_str());
+        if (written.pngError.empty()) std::printf("  wrote %s\n", printableText(written.png.string()).c_str());
+    }
+    if (report.interrupted) return kInterrupted;
+    return written.rescued ? kRescued : kWritten;
 }
 
 }  // namespace
@@ -128,8 +314,12 @@ int main(int argc, char** argv)
 {
     try {
         return caustic::run(argc, argv);
+    } catch (const std::bad_alloc&) {
+        std::cerr << "caustic: out of memory while " << caustic::currentPhase
+                  << "; nothing was written (a smaller image, fewer photons or a smaller scene would fit)\n";
+        return caustic::kFailed;
     } catch (const std::exception& error) {
-        std::cerr << "caustic: " << error.what() << '\n';
-        return 1;
+        std::cerr << caustic::printableMessage(std::string("caustic: ") + error.what()) << '\n';
+        return caustic::kFailed;
     }
 }

@@ -30,6 +30,15 @@ TEST_CASE("parser accepts a minimal scene", "[unit][parser]")
     CHECK(sphere.where.column == 1);
 }
 
+TEST_CASE("parser skips a UTF-8 byte-order mark", "[unit][parser]")
+{
+    // Windows editors write one; the columns of line 1 count from after it.
+    const SceneDescription scene = parseSceneText("\xEF\xBB\xBFSBT-raytracer 1.0 sphere { }", kLabel);
+    REQUIRE(scene.shapes.size() == 1);
+    CHECK(scene.shapes[0].where.line == 1);
+    CHECK(scene.shapes[0].where.column == 19);
+}
+
 TEST_CASE("parser gives a shape without material a black absorber", "[unit][parser]")
 {
     const SceneDescription scene = parse("square { }\nsphere {}");

@@ -158,6 +158,25 @@ TEST_CASE("parser rejects an invalid point light", "[unit][parser]")
     requireError("point_light { linear_attenuation_coeff = -1; }", 2, 42, "linear_attenuation_coeff must be >= 0");
 }
 
+TEST_CASE("parser refuses light values beyond a 32-bit float", "[unit][parser]")
+{
+    // The image is 32-bit floats: every pixel that sees such a light would be infinite.
+    requireError("square { material = { emissive = (1, 1e39, 1); }; }", 2, 34,
+                 "emissive 1e+39 in the green channel is beyond what the image's 32-bit floats can hold");
+    requireError("point_light { color = (1e308, 1, 1); }", 2, 23,
+                 "color 1e+308 in the red channel is beyond what the image's 32-bit floats can hold");
+    CHECK_NOTHROW(parse("square { material = { emissive = (3e38, 1, 1); }; }"));
+}
+
+TEST_CASE("parser names a non-ASCII character in a name, and a UTF-16 file", "[unit][parser]")
+{
+    requireError("cam\xC3\xA9ra { }", 2, 4,
+                 "the name 'cam\\xC3\\xA9ra' has a non-ASCII character here (bytes \\xC3\\xA9 (U+00E9))");
+    // A no-break space pasted from a web page.
+    requireError("sphere {\xC2\xA0}", 2, 9, "a non-ASCII character (bytes \\xC2\\xA0 (U+00A0)) outside a comment");
+    requireErrorInText("\xFF\xFES\0B\0T\0", 1, 1, "this file is UTF-16 text");
+}
+
 TEST_CASE("parser rejects misplaced items and stray characters", "[unit][parser]")
 {
     requireError("material = { diffuse = (1, 1, 1); }", 2, 1, "a top-level 'material' is not supported by caustic");
@@ -165,7 +184,7 @@ TEST_CASE("parser rejects misplaced items and stray characters", "[unit][parser]
     requireError("sphere { } @", 2, 12,
                  "expected a scene item (camera, point_light, sphere, square, translate, scale, "
                  "rotate, transform), found '@'");
-    requireError("sphere { } \xC3\xA9", 2, 12, "found '\\xC3'");
+    requireError("sphere { } \xC3\xA9", 2, 12, "a non-ASCII character (bytes \\xC3\\xA9 (U+00E9)) outside a comment");
     std::string deep;
     for (int i = 0; i < 100000; ++i) deep += "translate(0, 0, 0, ";  // must not overflow the stack
     requireError(deep, 2, 1 + 19 * 256, "transforms are nested more than 256 deep");
