@@ -50,6 +50,7 @@ caustic_add_test_program(reference-statistical SOLUTION reference LABELS statist
   ${caustic_solution_tests}/solution/test_analytic_scenes.cpp
   ${caustic_solution_tests}/solution/test_check_scenes.cpp
   ${caustic_solution_tests}/solution/test_photon_mapping.cpp
+  ${caustic_solution_tests}/solution/test_photon_views.cpp
   ${caustic_solution_tests}/solution/test_photon_consistency.cpp)
 caustic_add_test_program(reference-determinism SOLUTION reference LABELS determinism SOURCES
   ${caustic_solution_tests}/solution/test_determinism.cpp)

@@ -77,6 +77,9 @@ std::optional<CommandLine> parseCommandLine(int argc, const char* const argv[], 
                                              "largest search radius of an estimate, metres")(
         "gather-rays", po::value(&line.gatherRays)->default_value(line.gatherRays),
         "final-gathering rays per first diffuse hit")(
+        "view", po::value(&line.view)->default_value(line.view),
+        "with --method photon, a debug view instead of the image: emitted-photons | global-photons | "
+        "caustic-photons | radiance-estimate | direct | caustics | gather (handouts/assignment.md, A2)")(
         "info", po::value(&line.infoPath)->value_name("FILE.exr"),
         "print an image's size, channels and header (spp, badSamples, ...), and render nothing");
     po::options_description hidden;

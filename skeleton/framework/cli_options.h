@@ -30,6 +30,7 @@ struct CommandLine {
     int nearestPhotons = 50;  // k of the k-nearest-neighbour density estimate
     double maxRadius = 0.1;  // metres: the search never looks further
     int gatherRays = 4;  // final-gathering rays per first diffuse hit
+    std::string view = "render";  // --method photon's debug views (photon_integrator.h)
 };
 
 // Parses argv. Returns nothing and sets exitCode when the program should stop (after

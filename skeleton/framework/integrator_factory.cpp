@@ -25,6 +25,8 @@ MethodPlan planMethod(const CommandLine& line)
 
 std::unique_ptr<Integrator> makeIntegrator(const CommandLine& line, const Scene& scene)
 {
+    if (line.view != "render" && line.method != "photon")
+        throw std::runtime_error("--view " + line.view + " is a view of photon mapping: add --method photon");
     if (line.method == "path") return std::make_unique<PathIntegrator>(scene);
     if (line.method == "path-no-nee") return std::make_unique<PathNoNeeIntegrator>(scene);
     if (line.method == "photon") {
@@ -35,6 +37,7 @@ std::unique_ptr<Integrator> makeIntegrator(const CommandLine& line, const Scene&
         settings.lookup.maxRadius = line.maxRadius;
         settings.gatherRays = line.gatherRays;
         settings.seed = line.seed;
+        settings.view = photonViewNamed(line.view);
         return std::make_unique<PhotonIntegrator>(scene, settings);
     }
     throw std::runtime_error("--method " + line.method + " is not available in this build yet");

@@ -1,6 +1,7 @@
 #include "not_implemented.h"
 
 #include <unistd.h>
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <mutex>
@@ -14,6 +15,13 @@ std::mutex reportedMutex;
 std::set<std::string>& reportedTasks()
 {
     static std::set<std::string> tasks;  // function-local: safe to use from static initialisers
+    return tasks;
+}
+
+// Written only before main() (by the stubs' registrations), read after.
+std::set<std::string>& registeredStubs()
+{
+    static std::set<std::string> tasks;
     return tasks;
 }
 
@@ -31,7 +39,13 @@ bool seenByThisThread(const char* taskId)
 
 }  // namespace
 
-void reportNotImplemented(const char* taskId, const char* file, int line)
+bool detail::registerStub(const char* taskId)
+{
+    registeredStubs().insert(taskId);
+    return true;
+}
+
+void(reportNotImplemented)(const char* taskId, const char* file, int line)
 {
     if (seenByThisThread(taskId)) return;
     std::lock_guard lock(reportedMutex);
@@ -52,12 +66,20 @@ std::vector<std::string> notImplementedTasks()
     return {reportedTasks().begin(), reportedTasks().end()};
 }
 
+std::vector<std::string> stubbedTasks()
+{
+    return {registeredStubs().begin(), registeredStubs().end()};
+}
+
 std::string notImplementedSummary()
 {
-    const std::vector<std::string> tasks = notImplementedTasks();
-    if (tasks.empty()) return {};
-    std::string summary = "not implemented:";
-    for (const std::string& task : tasks) summary += " " + task;
+    const std::vector<std::string> reached = notImplementedTasks();
+    if (reached.empty()) return {};
+    std::string summary = "not implemented:", unreached;
+    for (const std::string& task : reached) summary += " " + task;
+    for (const std::string& task : stubbedTasks())
+        if (!std::binary_search(reached.begin(), reached.end(), task)) unreached += " " + task;
+    if (!unreached.empty()) summary += "; also still stubs, though this run did not reach them:" + unreached;
     return summary + " (see handouts/assignment.md)";
 }
 

@@ -6,6 +6,11 @@
 // to stderr; later calls (from any thread) print nothing, so a render does not drown in
 // messages. The trace program lists the tasks that were reached at the end of the run, and
 // the grader uses the same list to tell "not implemented" from "implemented but wrong".
+//
+// A stub also counts when it is never reached: the call below, wherever it is compiled in,
+// registers its task before main() starts (stubbedTasks), so the closing line can name
+// every task whose stub is still in place, reached or not. Deleting the call is what
+// marks a task as written.
 #pragma once
 
 #include <string>
@@ -16,13 +21,45 @@ namespace caustic {
 // Records that the stub of `taskId` (e.g. "A1.2") was reached at file:line. Thread-safe;
 // prints "caustic: TODO(A1.2) is not implemented yet (file:line) ..." once per task per run.
 // `taskId` and `file` must be string literals (or otherwise outlive the program).
-void reportNotImplemented(const char* taskId, const char* file, int line);
+void(reportNotImplemented)(const char* taskId, const char* file, int line);
 
-// The tasks reported so far, sorted, each once.
+// The tasks reported so far (reached), sorted, each once.
 std::vector<std::string> notImplementedTasks();
 
-// One line for the end of a run, e.g. "not implemented: A1.3 A1.5 (see handouts/assignment.md)";
-// empty when every stub that was reached has been replaced.
+// The tasks whose stubs are compiled into this program, reached or not, sorted, each once.
+std::vector<std::string> stubbedTasks();
+
+// One line for the end of a run, empty when this run reached no stub; otherwise, e.g.
+// "not implemented: A2.1 A2.6; also still stubs, though this run did not reach them: A2.4
+// A2.5 (see handouts/assignment.md)", naming every task whose stub is still in place.
 std::string notImplementedSummary();
 
+namespace detail {
+
+bool registerStub(const char* taskId);
+
+// Instantiated by every compiled-in call of reportNotImplemented (each call its own Tag),
+// and initialised, registering the task, before main() whether or not the call ever runs.
+template <typename Tag>
+struct StubRegistration {
+    static inline const bool registered = registerStub(Tag::taskId());
+};
+
+template <typename Tag>
+void reportStub(const char* file, int line)
+{
+    if (StubRegistration<Tag>::registered) (reportNotImplemented)(Tag::taskId(), file, line);
+}
+
+}  // namespace detail
 }  // namespace caustic
+
+// The stubs' call, reportNotImplemented("A1.2", __FILE__, __LINE__);, goes through the
+// registration above.
+#define reportNotImplemented(task, file, line)              \
+    do {                                                    \
+        struct StubTag {                                    \
+            static const char* taskId() { return task; }    \
+        };                                                  \
+        ::caustic::detail::reportStub<StubTag>(file, line); \
+    } while (false)

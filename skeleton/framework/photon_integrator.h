@@ -6,7 +6,28 @@
 #include "photon_tasks.h"
 #include "scene.h"
 
+#include <string>
+
 namespace caustic {
+
+// What --method photon draws (--view, handouts/assignment.md §A2). `Render` is the image;
+// the others are debug views, one per task, each at the first surface a camera ray meets
+// (they do not follow it through mirrors and glass: that is A2.6's work).
+enum class PhotonView {
+    Render,  // photonMappedRadiance (A2.6): the image the grader reads
+    EmittedPhotons,  // A2.1: where each emitted photon first lands, as dots over the scene
+    GlobalPhotons,  // A2.2: the global map's photons, as dots
+    CausticPhotons,  // A2.3: the caustic map's photons, as dots
+    RadianceEstimate,  // A2.4: the global map's radiance estimate (plus emission)
+    Direct,  // A1.3: emission plus direct lighting, the first term of the split
+    Caustics,  // A2.4 on the caustic map, the second term
+    Gather,  // A2.5: final gathering, the third term
+};
+
+// The view's name on the command line ("render", "emitted-photons", ...); and back, which
+// throws std::invalid_argument listing the names for an unknown one.
+const char* photonViewName(PhotonView view);
+PhotonView photonViewNamed(const std::string& name);
 
 struct PhotonSettings {
     long long globalPhotons = 25000;  // emitted per pass for the global map
@@ -15,6 +36,7 @@ struct PhotonSettings {
     int gatherRays = 4;
     int precomputeStride = 4;  // precompute the global radiance at every 4th photon (2 or more)
     std::uint64_t seed = 1;
+    PhotonView view = PhotonView::Render;
 };
 
 class PhotonIntegrator final : public Integrator {
@@ -30,6 +52,8 @@ public:
     const PhotonMap& causticMap() const { return causticMap_; }
 
 private:
+    Radiance viewRadiance(const PhotonContext& context, const Ray& cameraRay) const;
+
     const Scene& scene_;
     PhotonSettings settings_;
     RayTracer tracer_;

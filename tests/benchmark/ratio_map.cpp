@@ -1,9 +1,10 @@
-// ratio-map TEST.exr REFERENCE.exr SCENE.ray [--png RATIO.png] [--range R] [--block B]
+// ratio-map TEST.exr REFERENCE.exr SCENE.ray [--png RATIO.png] [--range R] [--block B] [--margin M]
 //
 // Where and by how much TEST differs from REFERENCE, surface by surface: for every
 // primitive of SCENE that the camera sees, the ratio of TEST's to REFERENCE's mean radiance
 // over the pixels that lie wholly on it (all of a pixel's 2 x 2 sub-positions hit it, so
-// edges and the light's rim are left out), per channel and over the channels; and,
+// edges and the light's rim are left out; with --margin, so are the pixels of a square that
+// come within M metres of its edges), per channel and over the channels; and,
 // with --png, a ratio map: the luminance ratio of B x B blocks (default 4) as a colour,
 // white where the images agree, red where TEST is brighter, blue where it is darker, full
 // colour at a ratio of 1 +- R (default 0.1); black where the reference is black. A bar along
@@ -28,8 +29,19 @@ using namespace caustic;
 
 namespace {
 
-// The primitive a pixel lies on wholly, or -1 (background, or an edge between two).
-std::vector<int> pixelPrimitives(const Scene& scene, int width, int height)
+// How far `point`, on the square `square`, lies from the square's nearest edge.
+double distanceToEdge(const Parallelogram& square, const Vec3& point)
+{
+    const Vec3 local = point - square.corner;
+    const double lengthU = glm::length(square.edgeU), lengthV = glm::length(square.edgeV);
+    const double u = glm::dot(local, square.edgeU) / (lengthU * lengthU);
+    const double v = glm::dot(local, square.edgeV) / (lengthV * lengthV);
+    return std::min(std::min(u, 1.0 - u) * lengthU, std::min(v, 1.0 - v) * lengthV);
+}
+
+// The primitive a pixel lies on wholly, and (on a square) at least `margin` from its edges;
+// otherwise -1 (background, an edge between two surfaces, or too near a square's edge).
+std::vector<int> pixelPrimitives(const Scene& scene, int width, int height, double margin)
 {
     const Camera camera(scene.cameraDescription(), width, height);
     std::vector<int> primitives(std::size_t(width) * height, -1);
@@ -39,7 +51,10 @@ std::vector<int> pixelPrimitives(const Scene& scene, int width, int height)
             for (const double dy : {0.25, 0.75})
                 for (const double dx : {0.25, 0.75}) {
                     Hit hit;
-                    const int found = scene.intersect(camera.generateRay(x + dx, y + dy), hit) ? hit.primitive : -1;
+                    int found = scene.intersect(camera.generateRay(x + dx, y + dy), hit) ? hit.primitive : -1;
+                    const int square = found - int(scene.spheres().size());
+                    if (square >= 0 && distanceToEdge(scene.squares()[std::size_t(square)], hit.position) < margin)
+                        found = -1;
                     primitive = (primitive == -2 || primitive == found) ? found : -1;
                 }
             primitives[std::size_t(y) * width + x] = primitive;
@@ -122,7 +137,7 @@ int main(int argc, char** argv)
 {
     std::vector<std::string> positional;
     std::string png;
-    double range = 0.1;
+    double range = 0.1, margin = 0.0;
     int block = 4;
     for (int i = 1; i < argc; ++i) {
         const std::string argument = argv[i];
@@ -130,13 +145,16 @@ int main(int argc, char** argv)
             png = argv[++i];
         else if (argument == "--range" && i + 1 < argc)
             range = std::stod(argv[++i]);
+        else if (argument == "--margin" && i + 1 < argc)
+            margin = std::stod(argv[++i]);
         else if (argument == "--block" && i + 1 < argc)
             block = std::max(1, std::stoi(argv[++i]));
         else
             positional.push_back(argument);
     }
     if (positional.size() != 3) {
-        std::cerr << "usage: ratio-map TEST.exr REFERENCE.exr SCENE.ray [--png RATIO.png] [--range R] [--block B]\n";
+        std::cerr << "usage: ratio-map TEST.exr REFERENCE.exr SCENE.ray [--png RATIO.png] [--range R] [--block B] "
+                     "[--margin M]\n";
         return 2;
     }
     try {
@@ -145,11 +163,16 @@ int main(int argc, char** argv)
         if (test.width != reference.width || test.height != reference.height)
             throw std::runtime_error(positional[0] + " and " + positional[1] + " differ in size");
         const std::unique_ptr<Scene> scene = Scene::build(parseSceneFile(positional[2]));
-        const std::vector<int> primitives = pixelPrimitives(*scene, test.width, test.height);
+        const std::vector<int> primitives = pixelPrimitives(*scene, test.width, test.height, margin);
 
         struct Sums {
             double test[3] = {0, 0, 0}, reference[3] = {0, 0, 0};
+            double testVariance = 0.0, referenceVariance = 0.0;  // of the channel sums
             long long pixels = 0;
+        };
+        const auto variance = [](const ChannelImage& image, const char* channel, std::size_t i) {
+            const auto found = image.channels.find(std::string("variance.") + channel);
+            return found == image.channels.end() ? 0.0 : double(found->second[i]);
         };
         std::map<int, Sums> regions;
         const char* names[3] = {"R", "G", "B"};
@@ -160,9 +183,14 @@ int main(int argc, char** argv)
             for (int c = 0; c < 3; ++c) {
                 sums.test[c] += test.channel(names[c], testFile)[i];
                 sums.reference[c] += reference.channel(names[c], referenceFile)[i];
+                sums.testVariance += variance(test, names[c], i);
+                sums.referenceVariance += variance(reference, names[c], i);
             }
         }
-        std::printf("test / reference over the pixels wholly on each surface (R G B, all):\n");
+        std::printf(
+            "test / reference over the pixels wholly on each surface (R G B, all +- standard error from the\n"
+            "variance channels, as if the pixels were independent: right for path tracing, too small for\n"
+            "photon mapping, whose pixels of one pass share their photon maps):\n");
         for (const auto& [primitive, sums] : regions) {
             std::printf("  %-58s %6lld px", primitiveName(*scene, primitive).c_str(), sums.pixels);
             double testAll = 0.0, referenceAll = 0.0;
@@ -170,7 +198,13 @@ int main(int argc, char** argv)
                 std::printf("  %.4f", sums.reference[c] > 0.0 ? sums.test[c] / sums.reference[c] : 0.0);
                 testAll += sums.test[c], referenceAll += sums.reference[c];
             }
-            std::printf("  | %.4f\n", referenceAll > 0.0 ? testAll / referenceAll : 0.0);
+            const double ratio = referenceAll > 0.0 ? testAll / referenceAll : 0.0;
+            // The ratio's relative variance is the sum of the two sums' relative variances.
+            const double error = referenceAll > 0.0 && testAll > 0.0
+                                     ? ratio * std::sqrt(sums.testVariance / (testAll * testAll) +
+                                                         sums.referenceVariance / (referenceAll * referenceAll))
+                                     : 0.0;
+            std::printf("  | %.4f +- %.4f\n", ratio, error);
         }
         if (!png.empty()) {
             writeRatioMap(png, test, reference, testFile, referenceFile, block, range);

@@ -8,7 +8,9 @@ exit status 0; the EXR and its PNG preview exist; no sample was NaN, infinite or
 (the skeleton's stubs are neutral); every task reached is announced once ("TODO(A1.5) is
 not implemented yet (file:line)") and the run ends with one "not implemented: ..." line
 naming exactly those tasks, all of them task ids of student-files.txt, and among them the
-task every hit reaches (path: A1.5, shade; photon: A2.6, photonMappedRadiance).
+task every hit reaches (path: A1.5, shade; photon: A2.6, photonMappedRadiance), followed by
+every other task of student-files.txt as "still stubs, though this run did not reach them"
+(the untouched skeleton has every stub in place, reached or not).
 Exit status 0 when all hold.
 """
 import argparse
@@ -45,11 +47,15 @@ def main():
     if "NaN, infinite or negative" in result.stderr:
         problems.append("some samples were NaN, infinite or negative: a stub is not neutral")
     announced = re.findall(r"TODO\(([^)]+)\) is not implemented yet \([^)]*:\d+\)", result.stderr)
-    summaries = re.findall(r"^caustic: not implemented: (.*) \(see handouts/assignment\.md\)$", result.stderr, re.M)
+    summaries = re.findall(r"^caustic: not implemented: (.*?)(?:; also still stubs, though this run did not reach "
+                           r"them: (.*))? \(see handouts/assignment\.md\)$", result.stderr, re.M)
     if len(summaries) != 1:
         problems.append(f"expected one 'not implemented: ...' line at the end, found {len(summaries)}")
     else:
-        listed = summaries[0].split()
+        listed, unreached = summaries[0][0].split(), summaries[0][1].split()
+        if sorted(set(listed) | set(unreached)) != sorted(known) or set(listed) & set(unreached):
+            problems.append(f"the summary names {listed} as reached and {unreached} as not reached; together they "
+                            f"must be every task of {args.student_files} once: {sorted(known)}")
         if sorted(announced) != listed:
             problems.append(f"the summary lists {listed}, but the announced tasks were {sorted(announced)} "
                             "(each must be announced exactly once)")
@@ -63,7 +69,8 @@ def main():
         for problem in problems:
             print(f"FAILED: {problem}")
         return 1
-    print(f"ok: {args.scene.name} rendered with --method {args.method}; not implemented: {summaries[0]}")
+    print(f"ok: {args.scene.name} rendered with --method {args.method}; not implemented: {summaries[0][0]}; "
+          f"not reached: {summaries[0][1]}")
     return 0
 
 

@@ -137,18 +137,31 @@ TEST_CASE("A2.6 agreement: with no caustic paths the photon-mapped box matches t
 
 namespace {
 
+// How far `point`, on `square`, lies from the square's nearest edge.
+double distanceToEdge(const Parallelogram& square, const Vec3& point)
+{
+    const Vec3 local = point - square.corner;
+    const double lengthU = glm::length(square.edgeU), lengthV = glm::length(square.edgeV);
+    const double u = glm::dot(local, square.edgeU) / (lengthU * lengthU);
+    const double v = glm::dot(local, square.edgeV) / (lengthV * lengthV);
+    return std::min(std::min(u, 1.0 - u) * lengthU, std::min(v, 1.0 - v) * lengthV);
+}
+
 // The pixels of a width x height image of `scene` whose four 2 x 2 sub-positions all see
-// the ceiling (the square facing down at y = 2 that does not emit): edges left out.
-std::vector<std::size_t> ceilingPixels(const Scene& scene, int width, int height)
+// the ceiling (the square facing down at y = 2 that does not emit), at least `margin` from
+// its edges.
+std::vector<std::size_t> ceilingPixels(const Scene& scene, int width, int height, double margin)
 {
     int ceiling = -1;
     for (std::size_t i = 0; i < scene.squares().size(); ++i) {
         const Parallelogram& square = scene.squares()[i];
         if (square.normal.y < -0.99 && std::abs(square.corner.y - 2.0) < 1e-9 &&
             scene.squareMaterial(i).ke == Vec3(0.0))
-            ceiling = int(scene.spheres().size() + i);
+            ceiling = int(i);
     }
     REQUIRE(ceiling >= 0);
+    const Parallelogram& square = scene.squares()[std::size_t(ceiling)];
+    const int primitive = int(scene.spheres().size()) + ceiling;
     const Camera camera(scene.cameraDescription(), width, height);
     std::vector<std::size_t> pixels;
     for (int y = 0; y < height; ++y)
@@ -157,7 +170,8 @@ std::vector<std::size_t> ceilingPixels(const Scene& scene, int width, int height
             for (const double dy : {0.25, 0.75})
                 for (const double dx : {0.25, 0.75}) {
                     Hit hit;
-                    all = all && scene.intersect(camera.generateRay(x + dx, y + dy), hit) && hit.primitive == ceiling;
+                    all = all && scene.intersect(camera.generateRay(x + dx, y + dy), hit) &&
+                          hit.primitive == primitive && distanceToEdge(square, hit.position) >= margin;
                 }
             if (all) pixels.push_back(std::size_t(y) * width + x);
         }
@@ -166,36 +180,38 @@ std::vector<std::size_t> ceilingPixels(const Scene& scene, int width, int height
 
 }  // namespace
 
-// Slow (about a minute on 2 cores), so hidden from the default suite: run it with
+// Slow (about 2.5 CPU minutes), so hidden from the default suite: run it with
 //   build/tests/reference-statistical "[slow]"
 TEST_CASE("A2.6 the canonical ceiling at 16x the default photons is within 0.5% of the path reference (slow)",
           "[.][slow][A2.6]")
 {
     // The ceiling is lit only by indirect light and caustics, both density estimates, so
     // it shows their bias plainly: with the textbook k / (pi r^2) it came out 1.5 - 2% too
-    // bright at 1x, 4x and 16x the photons alike. Each pass (its own seed: independent maps)
-    // gives one ratio of its ceiling's mean radiance to the converged path-traced
-    // reference's (16384 spp); the passes' mean must be within 0.5% of 1. The test first
-    // requires the standard error to be under 0.15%, so that an unbiased renderer fails
-    // with probability under 0.1% (|z| > 3.3).
+    // bright at 1x, 4x and 16x the photons alike. The pixels at least maxRadius (0.1 m) from
+    // the ceiling's edges are compared, where no disc reaches past an edge: the blur at the
+    // edges and corners (darker, shrinking as the photons grow) is not what this checks.
+    // Each pass (its own seed: independent maps) gives one ratio of its ceiling's mean
+    // radiance to the converged path-traced reference's (16384 spp); their mean must be
+    // within 0.5% of 1. The test first requires the standard error to be under 0.15%, so
+    // that a renderer with a bias under 0.1% fails with probability under 1% (|z| > 2.67).
     const auto scene = assignmentScene("cornell-spheres.ray");
     const ChannelImage reference =
         readExr(std::string(CAUSTIC_SOURCE_DIR) + "/assignments/monte-carlo/references/cornell-spheres.path.exr");
-    const std::vector<std::size_t> pixels = ceilingPixels(*scene, reference.width, reference.height);
+    const std::vector<std::size_t> pixels = ceilingPixels(*scene, reference.width, reference.height, 0.1);
     REQUIRE(pixels.size() > 1000);
     double referenceSum = 0.0;
     for (const char* channel : {"R", "G", "B"})
         for (const std::size_t i : pixels) referenceSum += reference.channel(channel, "reference")[i];
     const Camera camera(scene->cameraDescription(), reference.width, reference.height);
     testing::RunningStatistics ratios;
-    for (int pass = 0; pass < 8; ++pass) {
+    for (int pass = 0; pass < 16; ++pass) {
         PhotonSettings settings;  // the defaults, with 16 times the photons
         settings.globalPhotons *= 16;
         settings.causticPhotons *= 16;
         settings.seed = testing::testSeed() * 1000 + std::uint64_t(pass);
         PhotonIntegrator integrator(*scene, settings);
         RenderSettings renderSettings;
-        renderSettings.samplesPerEstimate = 2;
+        renderSettings.samplesPerEstimate = 16;  // final gathering's noise would dominate at 4
         renderSettings.seed = settings.seed;
         Film film(reference.width, reference.height);
         render(camera, integrator, renderSettings, film);
