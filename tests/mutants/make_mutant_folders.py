@@ -6,7 +6,8 @@
 Each mutant is a folder here holding README.md (one line: the bug, why it is classic,
 and `expect: TASK`, the task the grader must blame) and mutation.json: the student file,
 a passage of the reference's version (lines) that must occur exactly once, and what
-replaces it. The repository keeps only these small edits, not ten copies of the
+replaces it; optionally "equivalent": why no image can show it (a mutant kept to document
+that, left out of the study's --check). The repository keeps only these small edits, not ten copies of the
 reference per mutant: a change of the reference elsewhere in the file carries over to
 every mutant by itself, and one that touches a mutated passage stops this script with the
 mutant's name (rewrite its passage) rather than grading a stale bug. A submission without
@@ -41,6 +42,7 @@ class Mutant:
     description: str  # README.md's line
     find: str
     replace: str
+    equivalent: str | None = None  # why no image can show it, for a mutant kept as a lesson
 
     @classmethod
     def read(cls, name: str) -> "Mutant":
@@ -50,7 +52,8 @@ class Mutant:
         if match is None:
             raise MutantError(f"{name}/README.md: one line, ending 'expect: A<k>.<m>'")
         data = json.loads((folder / "mutation.json").read_text())
-        return cls(name, data["file"], match.group(1), lines[0], "\n".join(data["find"]), "\n".join(data["replace"]))
+        return cls(name, data["file"], match.group(1), lines[0], "\n".join(data["find"]), "\n".join(data["replace"]),
+                   data.get("equivalent"))
 
     def apply(self, text: str) -> str:
         count = text.count(self.find)

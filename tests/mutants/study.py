@@ -240,7 +240,8 @@ def main(argv=None) -> int:
     parser.add_argument("--first-seed", type=int, default=1000, help="the seeds are first-seed, first-seed + 1, ...")
     parser.add_argument("--control", action="store_true", help="grade the unedited reference too (all cases)")
     parser.add_argument("--check", action="store_true",
-                        help="exit 1 unless every mutant was detected, and blamed right, in every seed")
+                        help="exit 1 unless every mutant (but the equivalent ones) was detected, and blamed "
+                             "right, in every seed")
     parser.add_argument("--out", type=pathlib.Path, default=pathlib.Path("mutant-study"))
     parser.add_argument("names", nargs="*", help="mutants (default: all)")
     arguments = parser.parse_args(argv)
@@ -292,7 +293,9 @@ def main(argv=None) -> int:
         write_tables(summary, out)
         print((out / "study.md").read_text())
         if arguments.check:
-            missed = [s["mutant"] for s in summary if s["mutant"] != "reference" and
+            equivalent = {s["mutant"] for s in summary if s["mutant"] != "reference" and
+                          mutants.Mutant.read(s["mutant"]).equivalent}
+            missed = [s["mutant"] for s in summary if s["mutant"] not in equivalent | {"reference"} and
                       (s["detected"] < s["seeds"] or s["blame_right"] < s["seeds"])]
             if missed:
                 print("not detected or not blamed right in every seed: " + ", ".join(missed))

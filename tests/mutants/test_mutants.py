@@ -15,8 +15,9 @@ scene as A1.2's, so it must keep its points although lights.cpp is wrong.
 False failures: the control fails a correct program with probability at most the case's
 share of the family-wise rate (0.1% / the number of cases, about 6e-5); the three mutants
 are gross (each moves a named region of its scene by 10% to 70%, rejected in 40 to 190 of
-about 200 tests at seed 7) and the seed is fixed, so the test is deterministic given the build. The full study (label `mutants`,
-target `mutant-study`) measures every mutant with many seeds.
+about 200 tests at seed 7) and the seed is fixed, so the test is deterministic given the
+build. The full study (label `mutants`, target `mutant-study`) measures every mutant with
+many seeds.
 """
 import argparse
 import json
