@@ -75,7 +75,8 @@ void traceGlobalPhoton(const Scene& scene, const EmittedPhoton& photon, std::vec
 void traceCausticPhoton(const Scene& scene, const EmittedPhoton& photon, std::vector<Photon>& causticMap);
 
 // TODO(A2.4) radiance_estimate.cpp: the radiance a Lambertian surface of reflectance kd
-// reflects at `hit`, from the photons of `map` near it (k nearest, within maxRadius).
+// reflects at `hit`, from the photons of `map` near it: of the k nearest within maxRadius,
+// those strictly inside the search disc (not the k-th, on its edge), over the disc's area.
 Radiance estimateReflectedRadiance(const PhotonMap& map, const Hit& hit, const Vec3& kd, const PhotonLookup& lookup);
 
 // TODO(A2.5) final_gather.cpp: indirect diffuse light reflected at the diffuse point `hit`
