@@ -46,3 +46,10 @@ foreach(suite ReferenceTests SkeletonTests StaleReferenceTests RobustnessTests)
   set_tests_properties("${name}" PROPERTIES LABELS "grader" TIMEOUT 1800)
 endforeach()
 # ---- end of the grader's block -----------------------------------------------------------
+
+# ---- Opt-in: the report in a real browser (needs Debian's chromium) -----------------------
+add_test(NAME "grader: report.html loads every picture and shows every case in headless Chromium"
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/test_report_browser.py"
+          --build "${CMAKE_BINARY_DIR}" --work "${CMAKE_CURRENT_BINARY_DIR}/browser")
+set_tests_properties("grader: report.html loads every picture and shows every case in headless Chromium"
+                     PROPERTIES LABELS "grader;browser" SKIP_RETURN_CODE 77 TIMEOUT 900)

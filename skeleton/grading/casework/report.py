@@ -28,6 +28,13 @@ pre { background: #f6f6f6; padding: .6em; overflow-x: auto; font-size: .85em; wh
 """
 
 
+# For a browser test (tests/grader/test_report_browser.py): once loaded, the page records on
+# <body> how many pictures failed to decode and how many test cases it shows.
+CHECK_SCRIPT = ("<script>addEventListener('load', () => { const broken = [...document.images].filter("
+                "i => !(i.complete && i.naturalWidth > 0)).length; document.body.dataset.brokenImages = broken; "
+                "document.body.dataset.cases = document.querySelectorAll('.case').length; });</script>")
+
+
 def _embedded(path: pathlib.Path) -> str | None:
     if not path.is_file():
         return None
@@ -66,7 +73,7 @@ def write_report(path: pathlib.Path, title: str, results: dict, case_dirs: dict)
             f"<p class='muted'>Each image test compares your render with the reference, block by block and region "
             f"by region, against the noise the reference itself shows at this sample count; the threshold keeps "
             f"the chance that a correct solution fails anywhere in the assignment below the stated family-wise "
-            f"rate.</p></body></html>")
+            f"rate.</p>{CHECK_SCRIPT}</body></html>")
     temporary = path.with_name(path.name + ".partial")
     temporary.write_text(page)
     temporary.replace(path)
