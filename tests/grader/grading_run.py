@@ -105,8 +105,11 @@ def _blame_hints(manifest, cases_done: dict, results: Results, student):
                               set(student.group_of(t)) & set(student.group_of(case.tasks[0]))})
             if not earlier:
                 continue
-            hint = (f"{', '.join(earlier)} fails too and lives in the same file "
-                    f"({', '.join(student.group_of(case.tasks[0]))}): fix it first, this case may follow.")
+            # Tasks that share a file are built together, so one bug there can fail both
+            # tasks' cases (measured: a roulette bug fails A1.3's case too): name both, blame neither.
+            hint = (f"{', '.join(earlier)} fails too, and lives in the same file "
+                    f"({', '.join(student.group_of(case.tasks[0]))}): one bug in that file can fail the cases of "
+                    f"both tasks, so look at both parts; the case that fails by more (larger |z|) is the likelier one.")
         test["output"] += "\nHint: " + hint
     results.write()
 
