@@ -83,6 +83,31 @@ def main():
     rows, failures_by_seed = [], {}
     exceed = {"3": 0, "4": 0, "critical": 0}
     tests = 0
+    def write_files(seeds_done):
+        with open(arguments.out / "fairness.csv", "w", newline="") as out:
+            writer = csv.DictWriter(out, fieldnames=list(rows[0]))
+            writer.writeheader()
+            writer.writerows(rows)
+        failed = len(failures_by_seed)
+        low, high = clopper_pearson(failed, seeds_done)
+        lines = [f"# Fairness study: the reference graded with {seeds_done} grading seeds", "",
+                 f"- {len(manifest.cases)} test cases per grading, family-wise alpha {manifest.family_alpha} "
+                 f"(per case {manifest.case_alpha():.3g}); {time.monotonic() - start:.0f} s on {arguments.jobs} jobs",
+                 f"- gradings that lost any point: **{failed} of {seeds_done}** "
+                 f"(95% interval {low:.4f} to {high:.4f})",
+                 f"- pooled block/region/image tests: {tests}; |z| > 3: {exceed['3']} (normal law: "
+                 f"{tests * normal_two_sided_tail(3):.1f}), |z| > 4: {exceed['4']} (normal: "
+                 f"{tests * normal_two_sided_tail(4):.2f}), beyond the threshold: {exceed['critical']}", "",
+                 "| case | failures | largest abs z | threshold |", "|---|---|---|---|"]
+        for case in manifest.cases:
+            mine = [r for r in rows if r["case"] == case.id]
+            lines.append(f"| {case.id} | {sum(not r['passed'] for r in mine)} | {max(r['maxAbsZ'] for r in mine):.2f} | "
+                         f"{mine[0]['criticalZ']:.2f} |")
+        if failures_by_seed:
+            lines += ["", "Failed gradings: " + "; ".join(f"seed {s}: {', '.join(c)}" for s, c in failures_by_seed.items())]
+        (arguments.out / "fairness.md").write_text("\n".join(lines) + "\n")
+        return lines
+
     with concurrent.futures.ThreadPoolExecutor(arguments.jobs) as pool:
         for done, (seed, case, comparison, error) in enumerate(pool.map(one, jobs)):
             if error:
@@ -95,32 +120,11 @@ def main():
             failures_by_seed.setdefault(seed, []).append(case.id) if not comparison["passed"] else None
             rows.append({"seed": seed, "case": case.id, "passed": comparison["passed"], "maxAbsZ": round(max(zs), 3),
                          "criticalZ": round(comparison["criticalZ"], 3)})
-            if done % 50 == 0:
+            if (done + 1) % len(manifest.cases) == 0:  # a grading complete: the files say so at once
+                write_files((done + 1) // len(manifest.cases))
                 print(f"{done + 1} of {len(jobs)} renders, {time.monotonic() - start:.0f} s", file=sys.stderr)
     shutil.rmtree(scratch, ignore_errors=True)
-    with open(arguments.out / "fairness.csv", "w", newline="") as out:
-        writer = csv.DictWriter(out, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
-    failed = len(failures_by_seed)
-    low, high = clopper_pearson(failed, len(seeds))
-    lines = [f"# Fairness study: the reference graded with {len(seeds)} grading seeds", "",
-             f"- {len(manifest.cases)} test cases per grading, family-wise alpha {manifest.family_alpha} "
-             f"(per case {manifest.case_alpha():.3g}); {time.monotonic() - start:.0f} s on {arguments.jobs} jobs",
-             f"- gradings that lost any point: **{failed} of {len(seeds)}** "
-             f"(95% interval {low:.4f} to {high:.4f})",
-             f"- pooled block/region/image tests: {tests}; |z| > 3: {exceed['3']} (normal law: "
-             f"{tests * normal_two_sided_tail(3):.1f}), |z| > 4: {exceed['4']} (normal: "
-             f"{tests * normal_two_sided_tail(4):.2f}), beyond the threshold: {exceed['critical']}", "",
-             "| case | failures | largest abs z | threshold |", "|---|---|---|---|"]
-    for case in manifest.cases:
-        mine = [r for r in rows if r["case"] == case.id]
-        lines.append(f"| {case.id} | {sum(not r['passed'] for r in mine)} | {max(r['maxAbsZ'] for r in mine):.2f} | "
-                     f"{mine[0]['criticalZ']:.2f} |")
-    if failures_by_seed:
-        lines += ["", "Failed gradings: " + "; ".join(f"seed {s}: {', '.join(c)}" for s, c in failures_by_seed.items())]
-    (arguments.out / "fairness.md").write_text("\n".join(lines) + "\n")
-    print("\n".join(lines))
+    print("\n".join(write_files(len(seeds))))
 
 
 if __name__ == "__main__":
