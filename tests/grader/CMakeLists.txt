@@ -53,3 +53,10 @@ add_test(NAME "grader: report.html loads every picture and shows every case in h
           --build "${CMAKE_BINARY_DIR}" --work "${CMAKE_CURRENT_BINARY_DIR}/browser")
 set_tests_properties("grader: report.html loads every picture and shows every case in headless Chromium"
                      PROPERTIES LABELS "grader;browser" SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# Fairness to both fixes of A1.2: the two-call solution (fix (a)) earns A1.2, A1.3 and A1.5.
+add_test(NAME "grader: a fix-(a) submission (two-call lights) earns every point of A1.2, A1.3 and A1.5"
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/test_two_call_fix.py"
+          --build "${CMAKE_BINARY_DIR}" --work "${CMAKE_CURRENT_BINARY_DIR}/grading")
+set_tests_properties("grader: a fix-(a) submission (two-call lights) earns every point of A1.2, A1.3 and A1.5"
+                     PROPERTIES LABELS "grader" TIMEOUT 1800)
