@@ -280,8 +280,11 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
                          "getAttenuation), because the reference's material.cpp does not compile against your "
                          "lights.h: fine, that is fix (a) of the handout.")
         elif "own" not in failed:
-            phase = lights if LIGHTS_HEADER in group else mixed
-            message = _trim(phase.stdout + phase.stderr) or "it did not build"
+            if LIGHTS_HEADER in group:
+                # Never the compiler's words here: they would quote the reference's sources.
+                message = "the reference's files do not compile against your lights.h"
+            else:
+                message = _trim(mixed.stdout + mixed.stderr) or "it did not build"
             failed[key] = (f"your {', '.join(group)} did not build beside the reference's other files "
                            f"(so this task is graded with all your own files): {message[:400]}")
             notes.append(f"{', '.join(group)}: {failed[key]}")
