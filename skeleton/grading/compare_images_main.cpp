@@ -10,6 +10,7 @@
 //   compare-images diff A.exr B.exr [--block 16] [--alpha 0.01] [--out DIR]
 //       Two renders of one scene (say yours and a shipped reference), block by block, with
 //       the noise measured on the image of more samples. A quick look (handouts/faq.md).
+//   Exit status: 0 when the comparison was made (whatever it found), 2 usage, 4 unreadable input.
 #include "comparison_json.h"
 #include "comparison_pictures.h"
 #include "film.h"
@@ -196,7 +197,7 @@ int diff(int argc, char** argv)
         writeBlockMapPng(out / "blocks.png", combined, comparison);
         std::printf("wrote %s and %s\n", (out / "difference.png").c_str(), (out / "blocks.png").c_str());
     }
-    return comparison.passed() ? 0 : 1;
+    return 0;  // the comparison was made; its verdict is printed (and a script reads "agree"/"DIFFER")
 }
 
 }  // namespace
