@@ -150,10 +150,12 @@ TEST_CASE("A2.6 the views direct + caustics + gather add up to the image where t
     // Rendered with the same seed, the four images share their photon maps and camera rays
     // (and, for direct lighting, its light samples); on pixels that see only diffuse
     // surfaces (and the light), the image is emission + direct + caustics + gather at that
-    // first hit. Given the maps, each pixel's difference d of the image and the three views
-    // then has mean zero, independently of the other pixels (only final gathering's rays
-    // differ), so sum(d) / sqrt(sum(d^2)) is a z statistic (872 pixels: normal enough).
-    // Leaving the caustic term out of the image fails it at z = 5, as does 1% of direct light.
+    // first hit. Given the maps, each pixel's difference d (image minus the three views,
+    // summed over the channels) then has mean zero, independently of the other pixels (only
+    // final gathering's rays differ), so sum(d) / sqrt(sum(d^2)) is a z statistic over
+    // about 870 pixels. False-failure rate 1% (two-sided); measured: 1 failure in 120
+    // seeds. Leaving the caustic term out of the image fails it at z = 5, as does 1% of the
+    // direct light.
     const auto scene = cornellSpheres();
     constexpr int kSize = 32;
     const Camera camera(scene->cameraDescription(), kSize, kSize);
@@ -169,7 +171,7 @@ TEST_CASE("A2.6 the views direct + caustics + gather add up to the image where t
     };
     const Film image = renderView(PhotonView::Render), direct = renderView(PhotonView::Direct),
                caustics = renderView(PhotonView::Caustics), gather = renderView(PhotonView::Gather);
-    Radiance difference(0.0), squares(0.0), total(0.0);
+    double difference = 0.0, squares = 0.0, total = 0.0;
     int pixels = 0;
     for (int y = 0; y < kSize; ++y)
         for (int x = 0; x < kSize; ++x) {
@@ -184,17 +186,15 @@ TEST_CASE("A2.6 the views direct + caustics + gather add up to the image where t
             ++pixels;
             const Radiance d = image.pixel(x, y).mean() - direct.pixel(x, y).mean() - caustics.pixel(x, y).mean() -
                                gather.pixel(x, y).mean();
-            difference += d;
-            squares += d * d;
-            total += image.pixel(x, y).mean();
+            const double channels = d.x + d.y + d.z;
+            difference += channels;
+            squares += channels * channels;
+            const Radiance mean = image.pixel(x, y).mean();
+            total += mean.x + mean.y + mean.z;
         }
     REQUIRE(pixels > 500);
-    const double level = testing::sidakLevel(0.01, 3);
-    for (int c = 0; c < 3; ++c) {
-        const double z = difference[c] / std::sqrt(squares[c]);
-        const double p = 2.0 * boost::math::cdf(boost::math::complement(boost::math::normal(), std::abs(z)));
-        INFO("channel " << c << ": image - views = " << difference[c] << " over " << pixels << " pixels (image "
-                        << total[c] << "), z = " << z);
-        CHECK(p > level);
-    }
+    const double z = difference / std::sqrt(squares);
+    const double p = 2.0 * boost::math::cdf(boost::math::complement(boost::math::normal(), std::abs(z)));
+    INFO("image - views = " << difference << " over " << pixels << " pixels (image " << total << "), z = " << z);
+    CHECK(p > 0.01);
 }
