@@ -37,8 +37,9 @@ add_custom_target(gradescope-zip
 # ---- end of the sandbox's block ----------------------------------------------------------
 
 # ---- The grader (grade.py, issue 7): fair to the reference, "not implemented" for the ------
-# skeleton, stale references refused, results that survive a kill, batches, self-check agreement.
-foreach(suite ReferenceTests SkeletonTests StaleReferenceTests RobustnessTests)
+# skeleton, stale references refused, results that survive a kill, batches, self-check agreement,
+# unit-test cases that blame their own task.
+foreach(suite ReferenceTests SkeletonTests StaleReferenceTests RobustnessTests UnitTestCaseTests)
   set(name "grader: ${suite}")
   add_test(NAME "${name}"
     COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/test_grading.py"

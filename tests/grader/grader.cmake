@@ -6,6 +6,17 @@ export(TARGETS caustic_core caustic_warnings NAMESPACE caustic_prebuilt::
        FILE "${caustic_grading_dir}/caustic-core-targets.cmake")
 file(GENERATE OUTPUT "${caustic_grading_dir}/reference-objects.txt"
      CONTENT "$<JOIN:$<TARGET_OBJECTS:reference-objects>,\n>\n")
+# The per-task unit tests (skeleton/tests/solution/, the "unit tests" cases): compiled once
+# here against the reference's lights.h, which is what every task group but A1.2 links them
+# with (the A1.2 group compiles the test files that include lights.h again, against the
+# submission's). They run in the sandbox's scratch folder, so the scenes they read are found
+# relative to it (CAUSTIC_SOURCE_DIR "."), where the grader copies them.
+file(GLOB caustic_grader_test_sources CONFIGURE_DEPENDS "${caustic_solution_tests}/solution/*.cpp")
+add_library(grader-test-objects OBJECT ${caustic_grader_test_sources} "${caustic_solution_tests}/support/catch_main.cpp")
+target_link_libraries(grader-test-objects PRIVATE reference-objects Catch2::Catch2 Boost::headers)
+target_compile_definitions(grader-test-objects PRIVATE CAUSTIC_SOURCE_DIR=".")
+file(GENERATE OUTPUT "${caustic_grading_dir}/test-objects.txt"
+     CONTENT "$<JOIN:$<TARGET_OBJECTS:grader-test-objects>,\n>\n")
 file(GENERATE OUTPUT "${caustic_grading_dir}/toolchain.json" CONTENT "{
   \"sourceDir\": \"${PROJECT_SOURCE_DIR}\",
   \"skeletonDir\": \"${PROJECT_SOURCE_DIR}/skeleton\",
@@ -14,6 +25,8 @@ file(GENERATE OUTPUT "${caustic_grading_dir}/toolchain.json" CONTENT "{
   \"coreTargets\": \"${caustic_grading_dir}/caustic-core-targets.cmake\",
   \"coreLibrary\": \"$<TARGET_FILE:caustic_core>\",
   \"referenceObjects\": \"${caustic_grading_dir}/reference-objects.txt\",
+  \"testDir\": \"${caustic_solution_tests}\",
+  \"testObjects\": \"${caustic_grading_dir}/test-objects.txt\",
   \"traceReference\": \"$<TARGET_FILE:trace-reference>\",
   \"traceSkeleton\": \"$<TARGET_FILE:trace>\",
   \"compareImages\": \"$<TARGET_FILE:compare-images>\",
@@ -30,7 +43,7 @@ exec python3 \"${CMAKE_CURRENT_LIST_DIR}/grade.py\" --toolchain \"${caustic_grad
 " FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 # grade needs these built (it links the prebuilt objects into submissions).
 add_custom_target(grader ALL)
-add_dependencies(grader trace-reference trace compare-images reference-objects caustic_core)
+add_dependencies(grader trace-reference trace compare-images reference-objects caustic_core grader-test-objects)
 
 # ---- Opt-in studies of the grader (tests/docs/grader.md) ----------------------------------
 # Fairness: the reference graded with many seeds (about 45 CPU-seconds a seed).

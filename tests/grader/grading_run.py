@@ -19,6 +19,7 @@ from casework import evaluate, reference_files, report
 from casework.progress import ProgressLine
 from casework.results import Results
 import submission_build
+import unit_tests
 from sandbox import Limits, Mount, Sandbox, read_output
 
 RENDER_OUTPUT_BYTES = 64 << 10
@@ -122,11 +123,14 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
     locks = {c.render.id: reference_files.verify(manifest, c.render) for c in cases}  # stale: stops before any work
     submission = resolve_submission(submission_name, toolchain)
     student = submission_build.StudentFiles.read(pathlib.Path(toolchain["skeletonDir"]))
+    tests_by_task = submission_build.unit_tests(pathlib.Path(toolchain["testDir"])) if "testDir" in toolchain else {}
+    unit_cases = [c for c in unit_tests.read_cases(manifest, tests_by_task)
+                  if not arguments.cases or c.id in arguments.cases]
     results = Results(out / "results.json", gradescope=arguments.gradescope, extra={
         "submission": str(submission_name), "gradingSeed": str(seed), "familyAlpha": manifest.family_alpha,
         "caseAlpha": manifest.case_alpha(), "assignment": manifest.assignment})
     case_dirs: dict = {}
-    progress = ProgressLine(len(cases) + 1, "test case", enabled=not arguments.quiet)
+    progress = ProgressLine(len(cases) + len(unit_cases) + 1, "test case", enabled=not arguments.quiet)
 
     def save():
         results.seconds = time.monotonic() - start
@@ -202,6 +206,23 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
             save()
         _blame_hints(manifest, cases_done, results, student)
         save()
+        # The unit tests, after the image cases: partial credit, computed in the submission's process.
+        for index, case in enumerate(unit_cases):
+            progress.update(len(cases) + index + 1, case.id)
+            case_start = time.monotonic()
+            tests = tests_by_task[case.task]
+            program, why = build.test_program_for(student.group_of(case.task)) if build else \
+                (None, "the submission folder is missing")
+            if program is None:
+                entry = unit_tests.failed_task(case, len(tests), why)
+            else:
+                _, note = build.program_for(student.group_of(case.task))  # all your own files, and why
+                entry = unit_tests.grade_task(program, case, tests, seed, scratch / "runs" / case.id,
+                                              manifest.directory / "scenes", arguments.isolation, note)
+            entry["extra_data"]["seconds"] = round(time.monotonic() - case_start, 2)
+            results.add(entry["name"], entry["score"], entry["max_score"], entry["passed"], entry["output"],
+                        entry["visibility"], entry["extra_data"])
+            save()
     finally:
         progress.finish()
         shutil.rmtree(scratch, ignore_errors=True)

@@ -18,6 +18,14 @@ Where the A1.2 program cannot be built (a submission that kept the original two-
 interface, so the reference's material.cpp does not compile against its lights.h), the
 reference's two-call variant of material.cpp is tried, and then the submission's own files;
 the report says which was used.
+
+The same phases link the per-task unit-test programs (unit_tests.py runs them): the Catch2
+test cases of skeleton/tests/solution/ with the objects of that group's trace program (no
+trace_main). The test files come prebuilt against the reference's lights.h (grader.cmake);
+those that include lights.h are compiled again against the submission's in phase 1, before
+any reference source is in the scratch folder, for the A1.2 group and for the fallbacks that
+use all of the submission's own files. A test program is linked only from objects that were
+already built, so no later phase compiles the submission's code again.
 """
 from __future__ import annotations
 
@@ -60,6 +68,46 @@ class StudentFiles:
         return sorted({t for ids in self.tasks.values() for t in ids})
 
 
+@dataclasses.dataclass(frozen=True)
+class UnitTest:
+    name: str  # the Catch2 test case's name; starts with its task id
+    task: str
+    tags: str  # e.g. "[statistical][A1.2]"
+    source: str  # its file in skeleton/tests/solution/
+
+    @property
+    def statistical(self) -> bool:
+        return "[statistical]" in self.tags
+
+
+_TEST_CASE = re.compile(r'TEST_CASE\(\s*"((?:[^"\\]|\\.)*)"\s*,\s*"([^"]*)"\s*\)', re.S)
+_TASK_ID = re.compile(r"^A\d+\.\d+$")
+
+
+def unit_tests(test_dir: pathlib.Path) -> dict[str, list[UnitTest]]:
+    """The test cases of test_dir/solution/*.cpp by task (read from the trusted sources, not
+    from a program the submission is linked into). Hidden ones ([.], the slow ones) are left out."""
+    by_task: dict[str, list[UnitTest]] = {}
+    for source in sorted((test_dir / "solution").glob("*.cpp")):
+        for match in _TEST_CASE.finditer(source.read_text()):
+            name, tags = match.group(1), match.group(2)
+            task = name.split(" ")[0]
+            if _TASK_ID.match(task) and not re.search(r"\[\.", tags):
+                by_task.setdefault(task, []).append(UnitTest(name, task, tags, source.name))
+    return by_task
+
+
+def includes_lights(source: pathlib.Path, seen: frozenset = frozenset()) -> bool:
+    """Whether a test file includes lights.h, itself or through a header of the tests' own."""
+    for header in re.findall(r'^\s*#\s*include\s+"([^"]+)"', source.read_text(), re.M):
+        if pathlib.Path(header).name == LIGHTS_HEADER:
+            return True
+        path = (source.parent / header).resolve()
+        if path.is_file() and path not in seen and includes_lights(path, seen | {path}):
+            return True
+    return False
+
+
 @dataclasses.dataclass
 class BuildResult:
     programs: dict  # build key -> trace program ("own", or the group's files joined by '+')
@@ -71,6 +119,8 @@ class BuildResult:
     isolation: str
     seconds: float
     limit_messages: list  # a build limit that was hit, in words
+    test_programs: dict = dataclasses.field(default_factory=dict)  # program name -> unit-test program
+    test_failed: dict = dataclasses.field(default_factory=dict)  # program name -> why no test program
 
     def program_for(self, group: tuple[str, ...] | None) -> tuple[pathlib.Path | None, str | None]:
         """The program for a group (None: the submission's own), and a note when it is a fallback.
@@ -87,6 +137,19 @@ class BuildResult:
         if "own" in self.programs:
             return self.programs["own"], f"built with all your own files: {self.failed.get(key, 'the mixed build failed')}"
         return None, None
+
+
+    def test_program_for(self, group: tuple[str, ...]) -> tuple[pathlib.Path | None, str | None]:
+        """The unit-test program that goes with the group's trace program (the same objects),
+        or None and why not."""
+        program, _ = self.program_for(group)
+        if program is None:
+            return None, "your files do not compile (see the Build test)"
+        name = program.name.replace("trace-own", "tests-own-" + _target(group_key(group)), 1) \
+            if program.name == "trace-own" else program.name.replace("trace-", "tests-", 1)
+        if name in self.test_programs:
+            return self.test_programs[name], None
+        return None, self.test_failed.get(name, "the unit tests did not build with your files")
 
 
 def group_key(group: tuple[str, ...]) -> str:
@@ -122,7 +185,7 @@ def collect_submission(submission: pathlib.Path, student: StudentFiles, destinat
     return taken, missing, ignored
 
 
-def _cmake_project(toolchain: dict, student: StudentFiles, src: pathlib.Path, submission_id: str) -> str:
+def _cmake_project(toolchain: dict, student: StudentFiles, src: pathlib.Path, submission_id: str):
     """The submission's CMake project: object libraries per phase, programs per group."""
     skeleton = pathlib.Path(toolchain["skeletonDir"])
     framework = skeleton / "framework"
@@ -189,7 +252,67 @@ def _cmake_project(toolchain: dict, student: StudentFiles, src: pathlib.Path, su
             objects += [f'"{by_name[f]}"' for f in cpps if f not in group]
             objects += [f'"{by_name[c]}"' for c in callers] + ["$<TARGET_OBJECTS:mixed_trace_main>"]
             lines.append(f"graded_program({name} {' '.join(objects)})")
-    return "\n".join(lines) + "\n", groups
+    tests_plan = _unit_test_programs(toolchain, student, groups, lines, src, cpps, callers, by_name)
+    return "\n".join(lines) + "\n", groups, tests_plan
+
+
+def _unit_test_programs(toolchain: dict, student: StudentFiles, groups: list, lines: list, src: pathlib.Path,
+                        cpps: list, callers: list, by_name: dict) -> dict:
+    """Adds the unit-test programs to the project (lines); returns {program: the owntests_*
+    objects it needs}. A group's test program has the objects of its trace program (without
+    trace_main) and the test files holding its tasks' test cases; where its objects were
+    compiled against the submission's lights.h, so are the test files that include lights.h."""
+    if "testObjects" not in toolchain:  # a grader build older than the unit tests
+        return {}
+    test_dir = pathlib.Path(toolchain["testDir"])
+    prebuilt_tests = {p.name.removesuffix(".o"): p for p in
+                      map(pathlib.Path, pathlib.Path(toolchain["testObjects"]).read_text().split())}
+    by_task = unit_tests(test_dir)
+    lights_dependent = {f.name for f in (test_dir / "solution").glob("*.cpp") if includes_lights(f)}
+    own = src / "own"
+    lines += [
+        "find_package(Catch2 2 REQUIRED)",
+        "function(graded_tests name include)",
+        "  add_library(${name} OBJECT ${ARGN})",
+        '  target_include_directories(${name} PRIVATE "${include}" "${fw}")',
+        "  target_link_libraries(${name} PRIVATE caustic_prebuilt::caustic_core caustic_prebuilt::caustic_warnings "
+        "Catch2::Catch2 Boost::headers)",
+        '  target_compile_definitions(${name} PRIVATE CAUSTIC_SOURCE_DIR=".")',
+        '  file(GENERATE OUTPUT "${CMAKE_BINARY_DIR}/objects/${name}.txt" CONTENT "$<TARGET_OBJECTS:${name}>")',
+        "endfunction()",
+    ]
+    for source in sorted(lights_dependent):
+        lines.append(f'graded_tests(owntests_{_target(source)} "{own}" "{test_dir / "solution" / source}")')
+    plan = {}
+
+    def add(program: str, objects: list, sources: list, own_lights: bool):
+        needed = [f"owntests_{_target(s)}" for s in sources if own_lights and s in lights_dependent]
+        objects = objects + [f"$<TARGET_OBJECTS:{t}>" for t in needed]
+        objects += [f'"{prebuilt_tests[s]}"' for s in sources if not (own_lights and s in lights_dependent)]
+        objects.append(f'"{prebuilt_tests["catch_main.cpp"]}"')
+        lines.append(f"graded_program({program} {' '.join(objects)})")
+        plan[program] = needed
+
+    own_objects = [f"$<TARGET_OBJECTS:own_{_target(f)}>" for f in cpps + callers]
+    for group in groups:
+        tasks = [t for t in student.all_tasks() if student.group_of(t) == group]
+        sources = sorted({test.source for t in tasks for test in by_task.get(t, [])})
+        if not sources:
+            continue
+        key = _target(group_key(group))
+        add(f"tests-own-{key}", own_objects, sources, True)  # the fallback: all the submission's files
+        if LIGHTS_HEADER in group:
+            for variant, material in (("", "material.cpp"), ("-two-call", "material-two-call.cpp")):
+                objects = [f"$<TARGET_OBJECTS:own_{_target(f)}>" for f in group if f.endswith(".cpp")]
+                objects += [f"$<TARGET_OBJECTS:own_{_target(c)}>" for c in callers]
+                objects += [f"$<TARGET_OBJECTS:ref_{_target(material if f == 'material.cpp' else f)}>"
+                            for f in cpps if f not in group]
+                add(f"tests-{key}{variant}", objects, sources, True)
+        else:
+            objects = [f"$<TARGET_OBJECTS:mixed_{_target(f)}>" for f in group]
+            objects += [f'"{by_name[f]}"' for f in cpps if f not in group] + [f'"{by_name[c]}"' for c in callers]
+            add(f"tests-{key}", objects, sources, False)
+    return plan
 
 
 def _trim(output: str, limit: int = 60) -> str:
@@ -217,7 +340,7 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
     for f in student.files:
         digest.update(f.encode() + b"\0" + (src / "own" / f).read_bytes())
     submission_id = digest.hexdigest()[:16]
-    project_text, groups = _cmake_project(toolchain, student, src, submission_id)
+    project_text, groups, tests_plan = _cmake_project(toolchain, student, src, submission_id)
     project, build = scratch / "project", scratch / "build"
     project.mkdir()
     build.mkdir()
@@ -227,6 +350,9 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
     core_dir = pathlib.Path(toolchain["coreTargets"]).parent
     mounts = [Mount(skeleton / "framework"), Mount(skeleton / "cmake"), Mount(skeleton / "student-files.txt"),
               Mount(core_dir), Mount(pathlib.Path(toolchain["coreLibrary"]))] + [Mount(p) for p in prebuilt]
+    if "testObjects" in toolchain:  # the unit tests' sources (students have them too) and prebuilt objects
+        mounts += [Mount(pathlib.Path(toolchain["testDir"]))] + [
+            Mount(pathlib.Path(p)) for p in pathlib.Path(toolchain["testObjects"]).read_text().split()]
     notes, failed, limit_messages = [], {}, []
     with Sandbox(mounts, scratch=scratch, mode=isolation) as sandbox:
         def step(argv, what):
@@ -247,6 +373,24 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
         own = step(ninja + ["trace-own"], "building your files")
         if not (build / "trace-own").is_file():
             failed["own"] = _trim(own.stdout + own.stderr) or own.describe()
+        lights_group = next(g for g in groups if LIGHTS_HEADER in g)
+        lights_key = _target(group_key(lights_group))
+        test_steps = {}  # test program -> the step that linked it (for its error message)
+
+        def build_tests(programs, what):
+            """Links the unit-test programs whose submission objects exist (with the owntests_*
+            objects they need: compiled now, in a phase with no reference source in sight)."""
+            wanted = [p for p in programs if p in tests_plan and "own" not in failed]
+            if wanted:
+                result = step(ninja + wanted, what)
+                test_steps.update((p, result) for p in wanted)
+
+        def compiled(targets) -> bool:
+            lists = [build / "objects" / f"{t}.txt" for t in targets]
+            return all(f.is_file() and all(pathlib.Path(o).is_file() for o in f.read_text().split()) for f in lists)
+
+        # Phase 1 still: the A1.2 group's test files against the submission's lights.h.
+        build_tests([f"tests-own-{lights_key}"], "building the unit tests with your lights.h")
         # Phase 2: the mixed objects, now with the reference's lights.h beside them.
         (src / "mixed").mkdir()
         for f in student.files:
@@ -255,16 +399,26 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
         shutil.copyfile(reference / LIGHTS_HEADER, src / "mixed" / LIGHTS_HEADER)
         mixed_targets = [f"trace-{_target(group_key(g))}" for g in groups if LIGHTS_HEADER not in g]
         mixed = step(ninja + mixed_targets, "building your files beside the reference's")
+        build_tests([t.replace("trace-", "tests-", 1) for t in mixed_targets if (build / t).is_file()],
+                    "building the unit tests beside the reference's files")
+        # A group that does not build beside the reference's files is graded with all the
+        # submission's own files: its unit tests too (still before the reference's sources come).
+        build_tests([t.replace("trace-", "tests-own-", 1) for t in mixed_targets if not (build / t).is_file()],
+                    "building the unit tests with all your own files")
         # Phase 3: the reference's sources, against the submission's lights.h.
         (src / "ref").mkdir()
         for f in student.files:
             if f.endswith(".cpp") and f != LIGHTS_SOURCE:
                 shutil.copyfile(reference / f, src / "ref" / f)
         shutil.copyfile(pathlib.Path(toolchain["twoCallMaterial"]), src / "ref" / "material-two-call.cpp")
-        lights_group = next(g for g in groups if LIGHTS_HEADER in g)
-        lights_target = f"trace-{_target(group_key(lights_group))}"
+        lights_target = f"trace-{lights_key}"
         lights = step(ninja + [lights_target, lights_target + "-two-call"], "building the reference's files with "
                       "your lights.h")
+        # Only from objects already built: the owntests_* of phase 1 (compiled here, they would
+        # see the reference's sources) and those of the trace program that did link.
+        build_tests([f"tests-{lights_key}{variant}" for variant in ("", "-two-call")
+                     if (build / f"{lights_target}{variant}").is_file()
+                     and compiled(tests_plan.get(f"tests-{lights_key}{variant}", []))], "linking the A1.2 unit tests")
         isolation_used = sandbox.isolation
 
     programs = {}
@@ -288,5 +442,16 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
             failed[key] = (f"your {', '.join(group)} did not build beside the reference's other files "
                            f"(so this task is graded with all your own files): {message[:400]}")
             notes.append(f"{', '.join(group)}: {failed[key]}")
+    test_programs, test_failed = {}, {}
+    for program in tests_plan:
+        if (build / program).is_file():
+            test_programs[program] = build / program
+        elif program in test_steps and program.startswith(f"tests-{lights_key}"):
+            # Never the compiler's words from phase 3: they could quote the reference's sources.
+            test_failed[program] = "the unit tests did not link with your lights.h and the reference's files"
+        elif program in test_steps:
+            result = test_steps[program]
+            test_failed[program] = "the unit tests did not build with your files: " + (
+                _trim(result.stdout + result.stderr) or result.describe())[:600]
     return BuildResult(programs, failed, notes, taken, missing, ignored, isolation_used,
-                       time.monotonic() - start, limit_messages)
+                       time.monotonic() - start, limit_messages, test_programs, test_failed)

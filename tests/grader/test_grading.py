@@ -59,6 +59,13 @@ class ReferenceTests(unittest.TestCase):
         self.assertEqual(failed, [], f"the reference lost points with seed {seed}")
         self.assertEqual(document["score"], document["extra_data"]["max_score"])
         self.assertTrue((out / "report.html").stat().st_size > 10000)
+        # One unit-test case per task, every test passed, the points mostly on the image cases.
+        units = unit_cases(document)
+        self.assertEqual(set(units), expected_unit_tasks())
+        for task, test in units.items():
+            total = test["extra_data"]["tests"]
+            self.assertTrue(test["name"].endswith(f": {total} of {total} passed"), test["name"])
+        self.assertLess(sum(t["max_score"] for t in units.values()), 0.2 * document["extra_data"]["max_score"])
         # The student's self-check, run on the reference's trace with the same seed, reads the
         # same statistics: every visible case gives the same z values, bit for bit.
         student_build = fresh("reference-as-student")
@@ -81,6 +88,17 @@ class ReferenceTests(unittest.TestCase):
             self.assertEqual(mine["passed"], graders["passed"])
 
 
+def unit_cases(document: dict) -> dict:
+    """The unit-test cases of a results document, by task."""
+    return {t["name"].split(" ")[0]: t for t in document["tests"] if " unit tests (in-process): " in t["name"]}
+
+
+def expected_unit_tasks() -> set:
+    sys.path.insert(0, str(ROOT / "tests" / "grader"))
+    import submission_build
+    return set(submission_build.unit_tests(ROOT / "skeleton" / "tests"))
+
+
 class SkeletonTests(unittest.TestCase):
     def test_untouched_skeleton_builds_and_every_case_says_not_implemented(self):
         out = fresh("skeleton")
@@ -92,6 +110,40 @@ class SkeletonTests(unittest.TestCase):
         for test in cases:
             self.assertEqual(test["extra_data"]["kind"], "not implemented", test["name"] + ": " + test["output"])
             self.assertIn("not implemented", test["output"])
+        units = unit_cases(document)
+        self.assertEqual(set(units), expected_unit_tasks())
+        for test in units.values():
+            self.assertIn(" 0 of ", test["name"])
+
+
+class UnitTestCaseTests(unittest.TestCase):
+    def test_a_bug_costs_its_own_tasks_unit_tests_only_and_says_which_failed(self):
+        # The reference with two planted bugs (tests/mutants/): Schlick's F0 not squared (A1.4,
+        # optics.cpp) and direction and attenuation from two light points (A1.2, lights.cpp).
+        # A1.3 and A1.5 (material.cpp) are built over the reference's optics and lights: no cascade.
+        sys.path.insert(0, str(ROOT / "tests" / "mutants"))
+        import make_mutant_folders as mutants
+        work = fresh("unit-tests")
+        folder = mutants.materialize("reference", work).rename(work / "two-bugs")
+        for name in ("fresnel-f0-not-squared", "two-light-points"):
+            mutant = mutants.Mutant.read(name)
+            (folder / mutant.file).write_text(mutant.apply((folder / mutant.file).read_text()))
+        out = work / "out"
+        grade("--submission", str(folder), "--out", str(out), "--cases", "A1.2-unit-tests", "A1.3-unit-tests",
+              "A1.4-unit-tests", "A1.5-unit-tests")
+        units = unit_cases(load(out))
+        self.assertEqual(set(units), {"A1.2", "A1.3", "A1.4", "A1.5"})
+        for task in ("A1.3", "A1.5"):
+            self.assertEqual(units[task]["status"], "passed", units[task]["output"])
+        for task in ("A1.2", "A1.4"):
+            test = units[task]
+            self.assertEqual(test["status"], "failed")
+            self.assertEqual(test["extra_data"]["kind"], "wrong", test["output"])
+            self.assertLess(test["score"], test["max_score"])
+            self.assertIn(f"\n- {task} ", test["output"], "the failing test's name")
+            self.assertIn(" with ", test["output"], "Catch2's expanded check")
+        self.assertIn("A1.4 Schlick", units["A1.4"]["output"])
+        self.assertGreater(units["A1.4"]["score"], 0, "partial credit: Snell's law and TIR still pass")
 
 
 class StaleReferenceTests(unittest.TestCase):
