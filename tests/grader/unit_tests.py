@@ -49,11 +49,13 @@ class UnitCase:
     points: float
     visibility: str
     time_limit: float  # per test case process
+    task_time_limit: float  # all the task's processes together (a hang costs its own task's time only)
 
 
 def read_cases(manifest, tests_by_task: dict) -> list[UnitCase]:
     """The manifest's "unitTests": {"points": 1} (every task) or {"points": {"A1.4": 1, ...}}, with
-    optional "visibility" and "timeLimitSeconds" (per test case). Absent: no unit-test cases."""
+    optional "visibility", "timeLimitSeconds" (per test case) and "taskTimeLimitSeconds" (all
+    of a task's test cases, retries included). Absent: no unit-test cases."""
     data = json.loads(manifest.path.read_text()).get("unitTests")
     if data is None:
         return []
@@ -64,7 +66,7 @@ def read_cases(manifest, tests_by_task: dict) -> list[UnitCase]:
             raise ManifestError(f"{where}: unitTests: {message}")
 
     require(isinstance(data, dict), "must be an object")
-    unknown = set(data) - {"points", "visibility", "timeLimitSeconds", "comment"}
+    unknown = set(data) - {"points", "visibility", "timeLimitSeconds", "taskTimeLimitSeconds", "comment"}
     require(not unknown, f"unknown key(s) {sorted(unknown)}")
     points = data.get("points", 1)
     if isinstance(points, (int, float)):
@@ -75,9 +77,10 @@ def read_cases(manifest, tests_by_task: dict) -> list[UnitCase]:
     require(not missing, f"no unit tests for {missing} in skeleton/tests/solution/")
     visibility = data.get("visibility", "visible")
     require(visibility in VISIBILITIES, f"visibility must be one of {VISIBILITIES}")
-    limit = data.get("timeLimitSeconds", 120)
-    require(isinstance(limit, (int, float)) and limit > 0, "timeLimitSeconds must be positive")
-    return [UnitCase(f"{task}-unit-tests", task, float(points[task]), visibility, float(limit))
+    limit, task_limit = data.get("timeLimitSeconds", 60), data.get("taskTimeLimitSeconds", 180)
+    require(all(isinstance(x, (int, float)) and x > 0 for x in (limit, task_limit)),
+            "timeLimitSeconds and taskTimeLimitSeconds must be positive")
+    return [UnitCase(f"{task}-unit-tests", task, float(points[task]), visibility, float(limit), float(task_limit))
             for task in sorted(points)]
 
 
@@ -98,7 +101,7 @@ def catch_spec(name: str) -> str:
 
 @dataclasses.dataclass
 class TestRun:
-    verdict: str  # "passed", "failed", "not implemented", "crashed", "no report"
+    verdict: str  # "passed", "failed", "not implemented", "crashed", "no report", "not run"
     messages: list
     stubs: list  # the tasks whose stubs this run reached
     seconds: float
@@ -198,14 +201,20 @@ def grade_task(program: pathlib.Path, case: UnitCase, tests: list, grading_seed:
     shutil.copytree(scenes, work / "assignments" / "monte-carlo" / "scenes",
                     ignore=lambda folder, names: [n for n in names if not n.endswith(".ray")])
     runs: dict = {}
-    number = 0
+    number, spent = 0, 0.0
     with Sandbox([], scratch=work, mode=isolation) as sandbox:
         for test in tests:
             attempts = []
             for attempt in range(STATISTICAL_ATTEMPTS if test.statistical else 1):
+                left = case.task_time_limit - spent
+                if left < 1:
+                    attempts = attempts or [TestRun("not run", [f"not run: the task's unit tests had used up their "
+                                                                f"{case.task_time_limit:g} s"], [], 0.0, 0)]
+                    break
                 number += 1
                 outcome = _run_one(sandbox, work, test, case.task, test_seed(grading_seed, case.id, test.name, attempt),
-                                   number, case.time_limit)
+                                   number, round(min(case.time_limit, left), 1))
+                spent += outcome.seconds
                 attempts.append(outcome)
                 if outcome.verdict != "failed" or outcome.stubs:  # retried: assertion failures only
                     break
