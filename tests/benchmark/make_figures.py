@@ -4,9 +4,10 @@
     cmake --build build --target figures
     # or: /usr/bin/python3 tests/benchmark/make_figures.py --bin build/bin --source . --work build/figures-work
 
-About 15 minutes on 2 cores (every render uses --threads 2; seconds are renderSeconds, the
-render loop's own time). Each chart is drawn from a CSV written beside it, and --plot-only
-redraws the charts from those CSVs without rendering. Writes:
+About 15 minutes on 2 idle cores. Every render uses --threads 2, and its seconds are its
+CPU time / 2: its wall time on 2 idle cores, which stays the same on a shared machine. Each
+chart is drawn from a CSV written beside it; --plot-only redraws them without rendering.
+Writes:
 
   handouts/figures/   (students)
     error-vs-time.csv/.png          relMSE against time on cornell-spheres, per method and
@@ -29,6 +30,7 @@ speed, parameters, stability, bvh, handout.
 import argparse
 import csv
 import os
+import resource
 import re
 import statistics
 import subprocess
@@ -61,20 +63,30 @@ class Renderer:
         self.work = args.work
         os.makedirs(self.work, exist_ok=True)
         self.reference = os.path.join(args.source, REFERENCE)
+        self.seconds = {}
+        self.last_cpu = 0.0
 
     def program(self, name):
         return os.path.join(self.bin, name)
 
     def run(self, command):
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
         result = subprocess.run(command, capture_output=True, text=True)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
         if result.returncode != 0:
             sys.exit(f"make_figures: {' '.join(command)} failed ({result.returncode}):\n{result.stderr}")
+        self.last_cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
         return result.stdout + result.stderr
 
     def render(self, name, options, scene=SCENE, program="trace-reference"):
+        """Renders; the time it took is kept in self.seconds[name]: the process's CPU time
+        divided by the thread count, i.e. its wall time on that many idle cores. CPU time,
+        because the machine the figures are made on is shared and wall time there depends on
+        who else runs (it includes reading the scene and writing the files, ~0.05 s)."""
         out = os.path.join(self.work, name + ".exr")
         self.run([self.program(program), os.path.join(self.source, scene), "-o", out, "--threads", str(THREADS), "-q"]
                  + [str(o) for o in options])
+        self.seconds[out] = self.last_cpu / THREADS
         return out
 
     def error(self, exr, reference=None, regions=REGIONS):
@@ -122,7 +134,7 @@ def speed_runs():
     return runs
 
 
-SPEED_FIELDS = ["method", "kind", "effort", "seed", "seconds", "relMSE", "relVariance", "relBias2", "maxPixel"] + [
+SPEED_FIELDS = ["method", "kind", "effort", "seed", "seconds", "wallSeconds", "relMSE", "relVariance", "relBias2", "maxPixel"] + [
     f"{r}_{q}" for r in REGIONS for q in ("relMSE", "relVariance", "relBias2")]
 
 
@@ -133,7 +145,8 @@ def measure_speed(renderer, path):
         for seed in SEEDS:
             exr = renderer.render(f"speed-{i}-{seed}", options + ["--seed", seed])
             e = renderer.error(exr)
-            row = {"method": label, "kind": kind, "effort": effort, "seed": seed, "seconds": e["renderSeconds"]}
+            row = {"method": label, "kind": kind, "effort": effort, "seed": seed, "seconds": renderer.seconds[exr],
+                   "wallSeconds": e["renderSeconds"]}
             row.update({f: e[f] for f in SPEED_FIELDS if f in e})
             rows.append(row)
         log(f"  {label}, effort {effort}: {statistics.median(r['seconds'] for r in rows[-len(SEEDS):]):.2f} s, "
@@ -184,10 +197,35 @@ def crossing(rows, prefix, photon_method):
     path = [r for r in rows if r["method"] == "path"]
     photon = [r for r in rows if r["method"] == photon_method]
     a = statistics.median(r[prefix + "relMSE"] * r["seconds"] for r in path)
-    most = max(r["effort"] for r in photon)
+    most = max(r["effort"] for r in photon)  # passes: a single pass has no variance estimate
     b = max(1e-12, statistics.median(r[prefix + "relBias2"] for r in photon if r["effort"] == most))
     c = statistics.median(max(0.0, r[prefix + "relMSE"] - b) * r["seconds"] for r in photon)
     return a, b, c, ((a - c) / b if a > c else None)
+
+
+def speed_table(rows):
+    """Per method: relMSE x time (constant for an unbiased method), the bias floor, and the
+    time to relMSE 0.01 (interpolated on the measured curve, log-log)."""
+    import math
+
+    lines = ["| method | relMSE x seconds (median) | bias floor relBias2 (most passes) | seconds to relMSE 0.01 |",
+             "|---|---|---|---|"]
+    for method, points in curves(rows, "relMSE").items():
+        group = [r for r in rows if r["method"] == method]
+        product = statistics.median(r["relMSE"] * r["seconds"] for r in group)
+        most = max(r["effort"] for r in group)
+        bias = statistics.median(r["relBias2"] for r in group if r["effort"] == most)
+        reach = "-"
+        for (t0, e0, _, _), (t1, e1, _, _) in zip(points, points[1:]):
+            if e0 >= 0.01 >= e1:
+                f = (math.log(e0) - math.log(0.01)) / (math.log(e0) - math.log(e1))
+                reach = f"{math.exp(math.log(t0) + f * (math.log(t1) - math.log(t0))):.2f}"
+        if reach == "-" and points[0][1] <= 0.01:
+            reach = f"< {points[0][0]:.2f}"
+        elif reach == "-" and bias < 0.01:
+            reach = f"~{product / 0.01:.0f} (extrapolated as 1/t)"
+        lines.append(f"| {method} | {product:.3g} | {bias:.2g} | {reach} |")
+    return "\n".join(lines)
 
 
 def plot_speed(csv_path, out_dir, source):
@@ -196,6 +234,8 @@ def plot_speed(csv_path, out_dir, source):
     import matplotlib.pyplot as plt
 
     rows = read_csv(csv_path)
+    replace_between_markers(os.path.join(source, "tests", "docs", "performance-charts.md"), "speed-table",
+                            speed_table(rows))
     default_photon = photon_label(PHOTON_DEFAULTS["global"], PHOTON_DEFAULTS["caustic"], PHOTON_DEFAULTS["gather"])
     styles = {"path": dict(color="black", marker="o"), "path-no-nee": dict(color="grey", marker="s", ls="--")}
     palette = ["tab:blue", "tab:cyan", "tab:purple", "tab:orange", "tab:red"]
@@ -214,38 +254,39 @@ def plot_speed(csv_path, out_dir, source):
             ax.errorbar(t, m, yerr=[lo, hi], label=method, capsize=2, ms=4, **styles.get(method, {}))
             all_t += t
             all_e += [p[2] for p in points] + [p[3] for p in points]
+        a, b, c, t_cross = crossing(rows, prefix, default_photon)
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlim(min(all_t) / 1.5, max(all_t) * 3)
-        ax.set_ylim(max(1e-6, min(all_e)) / 2, max(all_e) * 2)
-        a, b, c, t_cross = crossing(rows, prefix, default_photon)
+        smallest = min(p[1] for p in curves(rows, prefix + "relMSE")[default_photon])
+        measurable = b >= 0.1 * smallest  # else the bias estimate is lost in the noise
+        ax.set_ylim(min(min(all_e), b if measurable else min(all_e)) / 2, max(all_e) * 2)
         color = styles[default_photon]["color"]
-        if b > ax.get_ylim()[0]:
+        if measurable:
             ax.axhline(b, color=color, ls=":", lw=1)
             ax.annotate(f"bias floor of the photon defaults ({b:.2g})", (ax.get_xlim()[0] * 1.1, b * 1.12),
                         fontsize=7, color=color)
         else:
-            ax.annotate("photon defaults: bias below the chart", (ax.get_xlim()[0] * 1.1, ax.get_ylim()[0] * 1.3),
+            ax.annotate("photon defaults: bias below their noise", (ax.get_xlim()[0] * 1.1, ax.get_ylim()[0] * 1.3),
                         fontsize=7, color=color)
-        smallest = min(p[1] for p in curves(rows, prefix + "relMSE")[default_photon])
-        if b < 0.1 * smallest:  # the bias estimate is lost in the noise: no crossing to claim
+        if not measurable:  # no crossing to claim
             t_cross = None
         if t_cross and t_cross < ax.get_xlim()[1]:
             ax.axvline(t_cross, color="black", ls=":", lw=1)
-            ax.annotate(f"path tracing has the lower\nerror after {t_cross:.3g} s", (t_cross * 1.08, ax.get_ylim()[1] / 4),
-                        fontsize=7)
+            ax.annotate(f"path tracing has the lower\nerror after {t_cross:.3g} s", (t_cross / 1.08, ax.get_ylim()[0] * 3),
+                        fontsize=7, ha="right")
         else:
             text = (f"path tracing overtakes the photon defaults\nafter ~{t_cross:.3g} s (extrapolated)" if t_cross
                     else "no crossing measurable: the photon\ndefaults' bias is below their noise")
             ax.annotate(text, (ax.get_xlim()[1] / 1.1, ax.get_ylim()[1] / 1.5), fontsize=7, ha="right", va="top")
-        ax.set_xlabel("render seconds (2 threads)")
+        ax.set_xlabel("seconds on 2 cores (CPU time / 2)")
         ax.set_ylabel("relMSE against the converged image")
         ax.set_title(title, fontsize=10)
         ax.grid(True, which="both", alpha=0.25)
 
     fig, ax = plt.subplots(figsize=(8, 6))
     panel(ax, "", "cornell-spheres, 256 x 256: error against time")
-    ax.legend(fontsize=7, loc="lower left")
+    ax.legend(fontsize=7, loc="upper right")
     fig.tight_layout()
     fig.savefig(os.path.join(out_dir, "error-vs-time.png"), dpi=110)
     plt.close(fig)
@@ -263,8 +304,9 @@ def plot_speed(csv_path, out_dir, source):
                                            ("ceiling", "ceiling (indirect light only)"),
                                            ("floor", "directly lit floor")]):
         panel(ax, name + "_", title)
-    axes[1].legend(fontsize=6, loc="lower left")
-    fig.tight_layout()
+    handles, labels = axes[1].get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=8, loc="center right")
+    fig.tight_layout(rect=(0, 0, 0.88, 1))
     fig.savefig(os.path.join(out_dir, "error-vs-time-regions.png"), dpi=100)
     plt.close(fig)
 
@@ -283,7 +325,7 @@ def parameter_runs():
     return runs
 
 
-PARAMETER_FIELDS = ["method", "parameter", "value", "seed", "seconds", "relMSE", "relVariance", "relBias2",
+PARAMETER_FIELDS = ["method", "parameter", "value", "seed", "seconds", "wallSeconds", "relMSE", "relVariance", "relBias2",
                     "caustic_relMSE", "caustic_relBias2"]
 
 
@@ -294,21 +336,37 @@ def measure_parameters(renderer, path):
             options = ["--method", "photon", "--passes", 4, "--global-photons", s["global"], "--caustic-photons",
                        s["caustic"], "--k-nearest", s["k"], "--max-radius", s["radius"], "--gather-rays", s["gather"],
                        "--seed", seed]
-            e = renderer.error(renderer.render(f"parameter-{i}-{seed}", options))
+            exr = renderer.render(f"parameter-{i}-{seed}", options)
+            e = renderer.error(exr)
             row = {"method": "photon", "parameter": parameter, "value": value, "seed": seed,
-                   "seconds": e["renderSeconds"]}
+                   "seconds": renderer.seconds[exr], "wallSeconds": e["renderSeconds"]}
             row.update({f: e[f] for f in PARAMETER_FIELDS if f in e})
             rows.append(row)
         log(f"  {parameter} = {value}: relMSE {statistics.median(r['relMSE'] for r in rows[-len(SEEDS):]):.4f}")
     write_csv(path, PARAMETER_FIELDS, rows)
 
 
-def plot_parameters(csv_path, out_dir):
+def parameter_table(rows):
+    lines = ["| parameter | value | seconds | relMSE | relVariance | relBias2 | caustic relMSE | caustic relBias2 |",
+             "|---|---|---|---|---|---|---|---|"]
+    for parameter in dict.fromkeys(r["parameter"] for r in rows):
+        for value in sorted({r["value"] for r in rows if r["parameter"] == parameter}):
+            group = [r for r in rows if r["parameter"] == parameter and r["value"] == value]
+            med = lambda f: statistics.median(r[f] for r in group)
+            lines.append(f"| {parameter} | {value:g} | {med('seconds'):.2f} | {med('relMSE'):.4f} | "
+                         f"{med('relVariance'):.4f} | {med('relBias2'):.4f} | {med('caustic_relMSE'):.3f} | "
+                         f"{med('caustic_relBias2'):.3f} |")
+    return "\n".join(lines)
+
+
+def plot_parameters(csv_path, out_dir, source):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     rows = read_csv(csv_path)
+    replace_between_markers(os.path.join(source, "tests", "docs", "performance-charts.md"), "parameter-table",
+                            parameter_table(rows))
     fig, axes = plt.subplots(1, 3, figsize=(16, 4.8))
     for ax, parameter in zip(axes, ("k", "max radius", "caustic photons")):
         group = [r for r in rows if r["parameter"] == parameter]
@@ -327,13 +385,14 @@ def plot_parameters(csv_path, out_dir):
         ax.grid(True, which="both", alpha=0.25)
         twin = ax.twinx()
         twin.plot(values, med("seconds"), "x-", color="tab:green", alpha=0.7, label="seconds")
-        twin.set_ylabel("render seconds (2 threads)", color="tab:green")
+        twin.set_ylabel("seconds on 2 cores (CPU time / 2)", color="tab:green")
+        twin.set_ylim(0, max(med("seconds")) * 1.3)  # from 0: the time's noise is not a trend
         default = {"k": PHOTON_DEFAULTS["k"], "max radius": PHOTON_DEFAULTS["radius"],
                    "caustic photons": PHOTON_DEFAULTS["caustic"]}[parameter]
         ax.axvline(default, color="grey", lw=0.8, ls=":")
         ax.set_title(f"photon mapping: {parameter} (default {default:g})", fontsize=10)
         if parameter == "k":
-            ax.legend(fontsize=7, loc="upper center")
+            ax.legend(fontsize=7, loc="lower right")
     fig.tight_layout()
     fig.savefig(os.path.join(out_dir, "photon-parameters.png"), dpi=100)
     plt.close(fig)
@@ -426,12 +485,25 @@ def measure_bvh(renderer, path):
     log(renderer.run([renderer.program("bvh-benchmark"), "--csv", path] + (["--quick"] if QUICK else [])).rstrip())
 
 
-def plot_bvh(csv_path, out_dir):
+def bvh_table(rows):
+    lines = ["| spheres | flat ns/ray (spheres) | BVH ns/ray (spheres) | flat / BVH | flat ns/ray (room) | BVH ns/ray (room) | flat / BVH |",
+             "|---|---|---|---|---|---|---|"]
+    for n in sorted({r["spheres"] for r in rows}):
+        a = next(r for r in rows if r["series"] == "spheres" and r["spheres"] == n)
+        b = next(r for r in rows if r["series"] == "room" and r["spheres"] == n)
+        lines.append(f"| {n:g} | {a['flat_ns_per_ray']:.0f} | {a['bvh_ns_per_ray']:.0f} | {a['flat_over_bvh']:.2f} | "
+                     f"{b['flat_ns_per_ray']:.0f} | {b['bvh_ns_per_ray']:.0f} | {b['flat_over_bvh']:.2f} |")
+    return "\n".join(lines)
+
+
+def plot_bvh(csv_path, out_dir, source):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     rows = read_csv(csv_path)
+    replace_between_markers(os.path.join(source, "tests", "docs", "performance-charts.md"), "bvh-table",
+                            bvh_table(rows))
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
     for series, color in (("spheres", "tab:blue"), ("room", "tab:red")):
         group = [r for r in rows if r["series"] == series]
@@ -490,7 +562,7 @@ def panels(out_path, images, titles, crop=None, suptitle=None, diff=None):
         fig.colorbar(shown, ax=axes[-1], fraction=0.04)
     if suptitle:
         fig.suptitle(suptitle, fontsize=10)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 0.93) if suptitle else (0, 0, 1, 1))
     fig.savefig(out_path, dpi=100)
     plt.close(fig)
 
@@ -531,11 +603,11 @@ def handout_figures(renderer, out_dir):
 
     # Each method in about the same time as the default photon render.
     photon = renderer.render("equal-photon", ["--method", "photon", "--seed", 7])
-    seconds = renderer.error(photon)["renderSeconds"]
+    seconds = renderer.seconds[photon]
     probe = renderer.render("equal-probe", ["--spp", 64, "--seed", 8])
-    per_spp = renderer.error(probe)["renderSeconds"] / 64
+    per_spp = renderer.seconds[probe] / 64
     probe = renderer.render("equal-probe-nonee", ["--method", "path-no-nee", "--spp", 64, "--seed", 8])
-    per_spp_nonee = renderer.error(probe)["renderSeconds"] / 64
+    per_spp_nonee = renderer.seconds[probe] / 64
     path = renderer.render("equal-path", ["--spp", max(1, int(seconds / per_spp)), "--seed", 7])
     nonee = renderer.render("equal-nonee", ["--method", "path-no-nee", "--spp", max(1, int(seconds / per_spp_nonee)),
                                             "--seed", 7])
@@ -543,9 +615,9 @@ def handout_figures(renderer, out_dir):
     for exr, name in ((nonee, "path tracing without light sampling"), (path, "path tracing (A1)"),
                       (photon, "photon mapping (A2), defaults")):
         e = renderer.error(exr)
-        titles.append(f"{name}\n{e['spp']:.0f} spp, {e['renderSeconds']:.1f} s, relMSE {e['relMSE']:.4f}")
+        titles.append(f"{name}\n{e['spp']:.0f} spp, {renderer.seconds[exr]:.1f} s, relMSE {e['relMSE']:.4f}")
     panels(os.path.join(out_dir, "methods-equal-time.png"), [x.replace(".exr", ".png") for x in (nonee, path, photon)],
-           titles, suptitle="cornell-spheres by each method in about the same time (2 threads)")
+           titles, suptitle="cornell-spheres by each method in about the same time (seconds on 2 cores)")
     log("  methods-equal-time.png")
 
     # A soft shadow: correct light sampling, the two-point bug, and their relative difference.
@@ -615,7 +687,7 @@ def main():
         if not args.plot_only:
             log("photon-mapping parameters")
             measure_parameters(renderer, os.path.join(figures, "photon-parameters.csv"))
-        plot_parameters(os.path.join(figures, "photon-parameters.csv"), figures)
+        plot_parameters(os.path.join(figures, "photon-parameters.csv"), figures, args.source)
     if "stability" in parts:
         if not args.plot_only:
             log("stability suite report")
@@ -625,7 +697,7 @@ def main():
         if not args.plot_only:
             log("flat loop against BVH")
             measure_bvh(renderer, os.path.join(figures, "bvh-vs-flat.csv"))
-        plot_bvh(os.path.join(figures, "bvh-vs-flat.csv"), figures)
+        plot_bvh(os.path.join(figures, "bvh-vs-flat.csv"), figures, args.source)
     if "handout" in parts and not args.plot_only:
         log("handout figures")
         handout_figures(renderer, figures)

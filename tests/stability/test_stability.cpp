@@ -192,7 +192,7 @@ TEST_CASE("stability small-light-glass: path tracing's caustic comes as fireflie
     CHECK(darkFraction(photon) == 0.0);
 }
 
-TEST_CASE("stability glass-point-light: path tracing renders exactly black; photon mapping finds the known floor",
+TEST_CASE("stability glass-point-light: path tracing renders exactly black, photon mapping finds the known floor",
           "[stability]")
 {
     // A point light at the centre of a glass ball: light sampling's shadow ray is blocked by
@@ -248,7 +248,7 @@ TEST_CASE("stability glass-point-light: path tracing renders exactly black; phot
     CHECK(std::abs(floor.mean / analytic - 1.0) < 0.02);
 }
 
-TEST_CASE("stability light-near-wall: light sampling's 1/d^2 makes fireflies below the light; both tracers agree",
+TEST_CASE("stability light-near-wall: light sampling's 1/d^2 makes fireflies below the light, both tracers agree",
           "[stability]")
 {
     // Light sampling's estimate Le cos cos A / d^2 of a point a distance s below the light
@@ -303,7 +303,7 @@ TEST_CASE("stability light-near-wall: light sampling's 1/d^2 makes fireflies bel
     CHECK(wallRatio < 1.0);
 }
 
-TEST_CASE("stability divided-box: no light reaches the dark room by path tracing; photon mapping leaks 0.1-3%",
+TEST_CASE("stability divided-box: no light reaches the dark room by path tracing, photon mapping leaks 0.1-3%",
           "[stability]")
 {
     // Truth: exactly 0 in the dark room. The path tracers give 0 there except for a shadow
