@@ -130,8 +130,9 @@ void prepareWithProgress(const std::function<void()>& prepare, ProgressBar& prog
         finished.notify_one();
     });
     std::unique_lock lock(mutex);
-    while (!finished.wait_for(lock, std::chrono::milliseconds(100), [&] { return done; }))
+    do {
         progress.update(fraction, stage);
+    } while (!finished.wait_for(lock, std::chrono::milliseconds(100), [&] { return done; }));
     lock.unlock();
     preparing.join();
     if (failure) std::rethrow_exception(failure);

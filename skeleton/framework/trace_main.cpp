@@ -96,7 +96,7 @@ void resolveImageSize(const CommandLine& line, const CameraDescription& camera, 
 void requireMemory(double bytes, const std::string& what)
 {
     const auto available = availableMemoryBytes();
-    if (!available || bytes <= 0.9 * double(*available)) return;
+    if (!available || bytes <= double(*available)) return;
     throw std::runtime_error(what + " needs about " + formatBytes(bytes) + " of memory, and about " +
                              formatBytes(double(*available)) + " is available");
 }
@@ -146,9 +146,11 @@ int run(int argc, char** argv)
 
     currentPhase = "reading the scene";
     std::error_code sizeError;
+    // About 7 bytes of memory per byte of scene text (measured on 17.6 MB of shapes with
+    // materials; terse files need more, and then the bad_alloc handler in main() speaks).
     if (const auto bytes = std::filesystem::file_size(line->scenePath, sizeError); !sizeError)
-        requireMemory(double(bytes) * 24.0, "reading " + printableText(line->scenePath) + " (" +
-                                                formatBytes(double(bytes)) + ")");  // measured: ~20 bytes a byte
+        requireMemory(double(bytes) * 10.0,
+                      "reading " + printableText(line->scenePath) + " (" + formatBytes(double(bytes)) + ")");
     const SceneDescription description = parseSceneFile(line->scenePath);
     checkSceneForMethod(description, line->method);
     currentPhase = "building the scene";

@@ -404,19 +404,26 @@ def memory_refused(c):
     c.expect_in(result.err, "TB of memory")
 
 
+def limit_address_space(megabytes):
+    def apply():
+        resource.setrlimit(resource.RLIMIT_AS, (megabytes << 20, megabytes << 20))
+    return apply
+
+
 @case("a scene file too large for the memory left is refused with the figures, not a bare bad_alloc")
 def large_scene_refused(c):
     scene = c.work / "big.ray"
-    with scene.open("w") as out:
-        out.write("SBT-raytracer 1.0\n")
-        out.write("sphere { material = { diffuse = (0.5, 0.5, 0.5); }; }\n" * 100000)  # 5.4 MB
-
-    def limit_address_space():
-        resource.setrlimit(resource.RLIMIT_AS, (96 << 20, 96 << 20))
-    result = c.run(scene, "-o", "x.exr", preexec_fn=limit_address_space)
+    scene.write_text("SBT-raytracer 1.0\n" + "sphere { material = { diffuse = (0.5, 0.5, 0.5); }; }\n" * 100000)
+    result = c.run(scene, "-o", "x.exr", preexec_fn=limit_address_space(48))  # 5.4 MB of text
     c.expect_exit(result, 1)
-    c.check(re.search(r"reading \S*big\.ray \([\d.]+ MB\) needs about [\d.]+ MB of memory", result.err),
-            f"no figure:\n{result.err}")
+    c.check(re.search(r"reading \S*big\.ray \(5\.4 MB\) needs about [\d.]+ MB of memory, and about [\d.]+ MB is "
+                      r"available", result.err), f"no figure:\n{result.err}")
+    # Terse text needs more memory per byte than the estimate: then the message says so.
+    terse = c.work / "terse.ray"
+    terse.write_text("SBT-raytracer 1.0\n" + "sphere{}\n" * 400000)
+    result = c.run(terse, "-o", "x.exr", preexec_fn=limit_address_space(64))
+    c.expect_exit(result, 1)
+    c.expect_in(result.err, "caustic: out of memory while reading the scene; nothing was written")
 
 
 # ---- The command line -------------------------------------------------------------------
@@ -527,6 +534,31 @@ def photon_closing_line(c):
     c.expect_in(result.out, "photon, 2 passes x 3 spp in", "stdout")
     c.expect_in(result.out, "rays/s: camera, shadow and gathering rays; photon tracing is not counted", "stdout")
     c.check(re.search(r"stored in the last pass: \d+ global, \d+ caustic", result.out), f"no stored counts:\n{result.out}")
+
+
+@case("on a terminal, photon mode's progress bar shows the pass and the photon-tracing phase")
+def photon_progress_bar(c):
+    import pty
+    master, slave = pty.openpty()  # the bar is drawn only when stderr is a terminal
+    command = [c.trace, c.canonical, "-o", "p.exr", "--method", "photon", "--passes", "2", "--width", "16",
+               "--global-photons", "20000", "--caustic-photons", "20000", "--threads", "2"]
+    process = subprocess.Popen(command, cwd=c.work, stdout=subprocess.DEVNULL, stderr=slave)
+    os.close(slave)
+    drawn = b""
+    while True:
+        try:
+            chunk = os.read(master, 4096)
+        except OSError:  # EIO: the program closed the terminal
+            break
+        if not chunk:
+            break
+        drawn += chunk
+    os.close(master)
+    c.check(process.wait(timeout=120) == 0, f"exit {process.returncode}")
+    text = drawn.decode(errors="replace")
+    for stage in ("render pass 1/2, tracing photons [", "render pass 2/2, tracing photons [",
+                  "render pass 2/2, rendering ["):
+        c.expect_in(text, stage, "the terminal")
 
 
 def main():
