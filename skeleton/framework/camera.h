@@ -4,7 +4,16 @@
 #include "ray.h"
 #include "scene_description.h"
 
+#include <optional>
+
 namespace caustic {
+
+// The image size from the command line's --width and --height (either may be missing) and
+// the camera's aspect ratio; the default is 256 pixels wide. Throws std::runtime_error, naming
+// only the options that were given, when a side would exceed maxSide or the size cannot meet
+// an aspectratio the file states.
+void resolveImageSize(std::optional<int> width, std::optional<int> height, const CameraDescription& camera, int maxSide,
+                      int& imageWidth, int& imageHeight);
 
 class Camera {
 public:

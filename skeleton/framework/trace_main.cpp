@@ -57,40 +57,6 @@ std::string numberText(double value)
     return buffer;
 }
 
-// Width and height from the command line and the camera's aspect ratio. Messages name only
-// the options that were given.
-void resolveImageSize(const CommandLine& line, const CameraDescription& camera, int& width, int& height)
-{
-    const double aspect = camera.aspectRatio;
-    auto computedSide = [&](double exact, const std::string& origin, const char* dimension) {
-        if (!(exact <= kMaxImageSide + 0.5))
-            throw std::runtime_error(origin + " and the camera's aspectratio " + numberText(aspect) +
-                                     " make the image " + numberText(exact) + " pixels " + dimension + ", more than " +
-                                     std::to_string(kMaxImageSide) +
-                                     ", the largest side caustic renders; give a smaller size, or change "
-                                     "aspectratio in the scene");
-        return std::max(1, int(std::lround(exact)));
-    };
-    const std::string widthOrigin =
-        line.width ? "--width " + std::to_string(*line.width) : std::string("the default width 256");
-    if (line.width)
-        width = *line.width;
-    else if (line.height)
-        width = computedSide(*line.height * aspect, "--height " + std::to_string(*line.height), "wide");
-    else
-        width = 256;
-    height = line.height ? *line.height : computedSide(width / aspect, widthOrigin, "tall");
-    if (camera.aspectRatioGiven && std::abs(double(width) / height - aspect) > 1.0 / std::min(width, height)) {
-        const std::string size = std::to_string(width) + " x " + std::to_string(height);
-        if (line.width && line.height)
-            throw std::runtime_error("--width " + std::to_string(width) + " --height " + std::to_string(height) +
-                                     " does not match the camera's aspectratio " + numberText(aspect) +
-                                     "; give only one of them, or change aspectratio in the scene");
-        throw std::runtime_error("the camera's aspectratio " + numberText(aspect) + " cannot be met by an image of " +
-                                 size + " pixels; change aspectratio in the scene, or give a larger size");
-    }
-}
-
 // Refuses, with the figures, a render that cannot fit in memory: better now than a
 // bad_alloc (or the kernel's OOM killer) after minutes of work.
 void requireMemory(double bytes, const std::string& what)
@@ -156,7 +122,7 @@ int run(int argc, char** argv)
     currentPhase = "building the scene";
     const std::unique_ptr<Scene> scene = Scene::build(description);
     int width = 0, height = 0;
-    resolveImageSize(*line, description.camera, width, height);
+    resolveImageSize(line->width, line->height, description.camera, kMaxImageSide, width, height);
     requireMemory(double(filmMemoryBytes(width, height)),
                   "an image of " + std::to_string(width) + " x " + std::to_string(height) + " pixels");
     const Camera camera(description.camera, width, height);
@@ -175,7 +141,7 @@ int run(int argc, char** argv)
     std::vector<std::string> warnings = sceneWarnings(description, *scene, line->method);
     if (independentEstimates < 2)
         warnings.push_back("each pixel gets one independent estimate (" +
-                           std::string(line->method == "photon" || plan.passes > 1 ? "--passes 1" : "--spp 1") +
+                           std::string(line->method == "photon" || line->passes ? "--passes 1" : "--spp 1") +
                            "), so its variance is unknown, not zero: the variance channels hold 0 and the header says "
                            "varianceKnown = 0, which a grader refuses; use at least 2");
     for (const std::string& warning : warnings) warn(warning);
