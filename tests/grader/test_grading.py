@@ -187,6 +187,8 @@ class RobustnessTests(unittest.TestCase):
         while time.monotonic() < deadline and process.poll() is None:
             try:
                 finished = len(load(out)["tests"])
+            except FileNotFoundError:
+                pass  # not written yet: the first write comes after the build
             except (OSError, json.JSONDecodeError) as error:
                 self.fail(f"results.json was unreadable while grading: {error}")
             if finished >= 3:
