@@ -102,15 +102,17 @@ def _blame_hints(manifest, cases_done: dict, results: Results, student):
                     "Every per-task case of these tasks passes (each graded with the reference's other files), so "
                     "look at how your files work together.")
         else:
-            earlier = sorted({t for t in failed_tasks if t not in case.tasks and t < case.tasks[0] and
-                              set(student.group_of(t)) & set(student.group_of(case.tasks[0]))})
-            if not earlier:
+            # A case whose render also runs another task's code of the same file (A1.5's path
+            # tracing calls A1.3's directLighting) fails with that task's bug too, while that
+            # task's own case runs its code alone (measured: before A1.3's case rendered
+            # --view direct, a roulette bug failed it in 10 of 10 seeds).
+            suspects = sorted(t for t in case.also_runs if t in failed_tasks)
+            if not suspects:
                 continue
-            # Tasks that share a file are built together, so one bug there can fail both
-            # tasks' cases (measured: a roulette bug fails A1.3's case too): name both, blame neither.
-            hint = (f"{', '.join(earlier)} fails too, and lives in the same file "
-                    f"({', '.join(student.group_of(case.tasks[0]))}): one bug in that file can fail the cases of "
-                    f"both tasks, so look at both parts; the case that fails by more (larger |z|) is the likelier one.")
+            names = ", ".join(suspects)
+            hint = (f"This case also runs your {names} code ({', '.join(student.group_of(suspects[0]))}), and "
+                    f"{names}'s own case, which runs that code alone, fails: fix {names} first; this case may "
+                    f"pass once it is fixed.")
         test["output"] += "\nHint: " + hint
     results.write()
 

@@ -18,7 +18,13 @@ METHODS = ("path", "photon")
 # seeds stay below, so a submission is never graded with a reference's random numbers.
 REFERENCE_SEED_BASE = 1 << 62
 PHOTON_SETTINGS = {"globalPhotons": "--global-photons", "causticPhotons": "--caustic-photons",
-                   "kNearest": "--k-nearest", "maxRadius": "--max-radius", "gatherRays": "--gather-rays"}
+                   "kNearest": "--k-nearest", "maxRadius": "--max-radius", "gatherRays": "--gather-rays",
+                   "view": "--view"}
+# The debug views a case may grade (trace --view): each shows one part of the photon image
+# (direct light alone, the global map's estimate, the caustic map's estimate, the final
+# gather), so a case built on one shows one task's code and nothing of its neighbours'.
+# The photon-dot views are pictures for the eye, not estimates, and are not gradeable.
+GRADEABLE_VIEWS = ("direct", "radiance-estimate", "caustics", "gather")
 
 
 class ManifestError(Exception):
@@ -77,6 +83,10 @@ class TestCase:
     visibility: str
     build: str  # "task": the submission's files of these tasks over the reference; "submission": all its own
     time_limit: float
+    # Tasks of the same student file whose code this case's render runs too (A1.5's path
+    # tracing calls A1.3's directLighting): when one of them fails its own case, this case's
+    # failure may be that task's bug, and the report says so.
+    also_runs: tuple = ()
 
 
 @dataclasses.dataclass(frozen=True)
@@ -153,6 +163,9 @@ def _render(render_id: str, entry: dict, defaults: dict, folder: pathlib.Path, f
                  f"{where}: a region needs a name and rect [left, top, right, bottom] in [0, 1], left < right, top < bottom")
         regions.append((region["name"], tuple(rect)))
     photon = {key: entry[key] for key in PHOTON_SETTINGS if key in entry}
+    _require(method == "photon" or "view" not in entry, file, f"{where}: a view is for photon mapping only")
+    _require(entry.get("view", "direct") in GRADEABLE_VIEWS, file,
+             f"{where}: view must be one of {GRADEABLE_VIEWS}, not {entry.get('view')!r}")
     return Render(render_id, scene, method, value["width"], value["height"], value["blockSize"], spp, passes,
                   photon, tuple(regions), hidden)
 
@@ -193,8 +206,12 @@ def load(assignment_dir: pathlib.Path, *, include_hidden: bool = True) -> Manife
         _require(build in ("task", "submission"), where, f"test case {case_id}: build is 'task' or 'submission'")
         points = entry.get("points")
         _require(isinstance(points, (int, float)) and points >= 0, where, f"test case {case_id}: points >= 0")
+        also_runs = tuple(entry.get("alsoRuns", ()))
+        _require(all(isinstance(t, str) and t not in tasks for t in also_runs), where,
+                 f"test case {case_id}: alsoRuns lists task ids other than the case's own")
         cases.append(TestCase(case_id, title, tasks, renders[entry["render"]], float(points), entry["visibility"],
-                              build, float(entry.get("timeLimitSeconds", defaults.get("timeLimitSeconds", 120)))))
+                              build, float(entry.get("timeLimitSeconds", defaults.get("timeLimitSeconds", 120))),
+                              also_runs))
     _require(cases, file, "lists no test cases")
     alpha = data.get("familyAlpha", 0.001)
     _require(0 < alpha < 1, file, "familyAlpha must be in (0, 1)")
