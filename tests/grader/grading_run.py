@@ -1,8 +1,10 @@
 """Grades one submission: build it, render every test case with the right program, compare.
 
 The submission's code runs only inside the sandbox, in a scratch folder holding a copy of
-the scene; it sees no reference, no manifest, no other submission. Its image is copied out
-(never through a link it planted) and judged by the grader's own compare-images. After every
+the scene; it sees no reference, no manifest, no other submission (private_paths.py: what
+every sandbox of a grading hides, also as an unprivileged user without bubblewrap). Its
+image is copied out (never through a link it planted) and judged by the grader's own
+compare-images. After every
 test case results.json and report.html are rewritten, so a grader killed half way leaves
 valid files holding everything finished.
 """
@@ -20,6 +22,7 @@ from casework.progress import ProgressLine
 from casework.results import Results
 import submission_build
 import unit_tests
+from private_paths import private_paths
 from sandbox import Limits, Mount, Sandbox, read_output
 
 RENDER_OUTPUT_BYTES = 64 << 10
@@ -53,8 +56,10 @@ def _build_output(build) -> tuple[bool, str]:
     return ok, "\n".join(lines)
 
 
-def _render(program: pathlib.Path, case, seed: int, work: pathlib.Path, isolation: str, threads: int):
-    """Runs the submission's trace on the case's scene in the sandbox; returns (RunResult, image or None)."""
+def _render(program: pathlib.Path, case, seed: int, work: pathlib.Path, isolation: str, threads: int,
+            hide: list = ()):
+    """Runs the submission's trace on the case's scene in the sandbox; returns (RunResult, image or None).
+    `hide`: private_paths(), out of the program's reach in every mode."""
     work.mkdir()
     shutil.copyfile(case.render.scene, work / "scene.ray")
     shutil.copyfile(program, work / "trace")
@@ -64,7 +69,7 @@ def _render(program: pathlib.Path, case, seed: int, work: pathlib.Path, isolatio
     argv = ["./trace", "scene.ray", "-o", "out/render.exr"] + case.render.trace_arguments(seed) + \
         ["--threads", str(threads)]
     (work / "out").mkdir()
-    with Sandbox([], scratch=work, mode=isolation) as sandbox:
+    with Sandbox([], scratch=work, mode=isolation, hide=hide) as sandbox:
         result = sandbox.run(argv, cwd=work, limits=limits)
     image, problem = None, None
     try:
@@ -132,6 +137,7 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
         "submission": str(submission_name), "gradingSeed": str(seed), "familyAlpha": manifest.family_alpha,
         "caseAlpha": manifest.case_alpha(), "assignment": manifest.assignment})
     case_dirs: dict = {}
+    hide = private_paths(toolchain, manifest)
     progress = ProgressLine(len(cases) + len(unit_cases) + 1, "test case", enabled=not arguments.quiet)
 
     def save():
@@ -155,7 +161,7 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
                         "; nothing could be graded.", "visible", {"kind": "not built"})
         else:
             build = submission_build.build_submission(toolchain, submission, scratch / "build",
-                                                      isolation=arguments.isolation)
+                                                      isolation=arguments.isolation, hide=hide)
             results.extra["isolation"] = build.isolation
             ok, text = _build_output(build)
             if not build.taken:
@@ -183,7 +189,7 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
                 verdict = evaluate.failed_run("not built", f"not graded: {reason}", [])
             else:
                 run, image, problem = _render(program, case, case_seed, scratch / "runs" / case.id,
-                                              arguments.isolation, threads)
+                                              arguments.isolation, threads, hide)
                 (case_dir / "trace.log").write_text(run.stdout + run.stderr)
                 if not run.ok or image is None:
                     what = run.describe() if not run.ok else f"exited normally but {problem}"
@@ -220,7 +226,7 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
             else:
                 _, note = build.program_for(student.group_of(case.task))  # all your own files, and why
                 entry = unit_tests.grade_task(program, case, tests, seed, scratch / "runs" / case.id,
-                                              manifest.directory / "scenes", arguments.isolation, note)
+                                              manifest.directory / "scenes", arguments.isolation, note, hide)
             entry["extra_data"]["seconds"] = round(time.monotonic() - case_start, 2)
             results.add(entry["name"], entry["score"], entry["max_score"], entry["passed"], entry["output"],
                         entry["visibility"], entry["extra_data"])

@@ -327,7 +327,9 @@ def _trim(output: str, limit: int = 60) -> str:
 
 
 def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib.Path,
-                     isolation: str = "auto") -> BuildResult:
+                     isolation: str = "auto", hide: list = ()) -> BuildResult:
+    """`hide`: private_paths(), out of the compiler's reach (an #include of the reference's
+    sources by absolute path would otherwise compile them in) in every mode."""
     start = time.monotonic()
     skeleton = pathlib.Path(toolchain["skeletonDir"])
     reference = pathlib.Path(toolchain["referenceDir"])
@@ -354,7 +356,7 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
         mounts += [Mount(pathlib.Path(toolchain["testDir"]))] + [
             Mount(pathlib.Path(p)) for p in pathlib.Path(toolchain["testObjects"]).read_text().split()]
     notes, failed, limit_messages = [], {}, []
-    with Sandbox(mounts, scratch=scratch, mode=isolation) as sandbox:
+    with Sandbox(mounts, scratch=scratch, mode=isolation, hide=hide) as sandbox:
         def step(argv, what):
             result = sandbox.run(argv, cwd=build, limits=BUILD_LIMITS)
             if result.limits_hit:

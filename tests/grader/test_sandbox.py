@@ -16,12 +16,14 @@ import tempfile
 import time
 import unittest
 import uuid
+from types import SimpleNamespace
 from unittest import mock
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 from sandbox import Limits, Mount, RunResult, Sandbox, SandboxError, protect, read_output  # noqa: E402
+from private_paths import private_paths  # noqa: E402
 
 WORK = None  # --work: the build tree's folder for these tests (a test writes only there)
 ROOT = os.geteuid() == 0
@@ -177,6 +179,33 @@ class ModeTests:
         with Sandbox([Mount(self.work)], self.scratch, mode=self.mode) as sandbox:  # even when mounted
             result = self.run_program("read", secret / "reference.exr", sandbox=sandbox)
         self.assertIn("reference.exr: not readable", result.stdout)
+
+    def test_the_grader_s_private_paths_cannot_be_read(self):
+        # What grading_run gives every sandbox as hide= (private_paths.py), for a checkout
+        # laid out as the real one, here under the work folder (user mode protect()s them).
+        if self.mode == "none":
+            self.skipTest("limits only: the program reads whatever the grader's user can")
+        source = self.work / "checkout"
+        files = ["assignments/a/grading.json", "assignments/a/references/grading/r.exr", "reference/material.cpp",
+                 "tests/grader/hidden/test-cases.json", "tests/grader/hidden/references/h.exr",
+                 "build/bin/trace-reference"]
+        for name in files + ["assignments/a/scenes/s.ray"]:
+            (source / name).parent.mkdir(parents=True, exist_ok=True)
+            (source / name).write_text("secret")
+        for folder in [source] + [p for p in source.rglob("*") if p.is_dir()]:
+            folder.chmod(0o755)
+        manifest = SimpleNamespace(path=source / "assignments/a/grading.json", directory=source / "assignments/a",
+                                   hidden_dir=source / "tests/grader/hidden")
+        toolchain = {"sourceDir": str(source), "referenceDir": str(source / "reference"),
+                     "traceReference": str(source / "build/bin/trace-reference")}
+        hide = private_paths(toolchain, manifest)
+        with Sandbox([], self.scratch, mode=self.mode, hide=hide) as sandbox:
+            result = self.run_program("read", *(source / name for name in files + ["assignments/a/scenes/s.ray"]),
+                                      sandbox=sandbox)
+        for name in files:
+            self.assertIn(f"{source / name}: not readable", result.stdout)
+        if self.mode == "user":  # the scenes' folder stays open: students have the scenes
+            self.assertIn("s.ray: readable", result.stdout)
 
     def test_writing_outside_the_scratch_directory_fails(self):
         if self.mode == "none":

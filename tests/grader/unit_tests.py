@@ -191,8 +191,9 @@ def _classify(run, task: str, stubs: list, success, messages: list, seed: int) -
 
 
 def grade_task(program: pathlib.Path, case: UnitCase, tests: list, grading_seed: int, work: pathlib.Path,
-               scenes: pathlib.Path, isolation: str, note: str | None = None) -> dict:
-    """Runs the task's test cases; returns name, score, passed, output and extra_data for results.add."""
+               scenes: pathlib.Path, isolation: str, note: str | None = None, hide: list = ()) -> dict:
+    """Runs the task's test cases; returns name, score, passed, output and extra_data for results.add.
+    `hide`: private_paths(), out of the tests' reach in every mode."""
     work.mkdir()
     shutil.copyfile(program, work / "unit-tests")
     (work / "unit-tests").chmod(0o755)
@@ -202,7 +203,7 @@ def grade_task(program: pathlib.Path, case: UnitCase, tests: list, grading_seed:
                     ignore=lambda folder, names: [n for n in names if not n.endswith(".ray")])
     runs: dict = {}
     number, spent = 0, 0.0
-    with Sandbox([], scratch=work, mode=isolation) as sandbox:
+    with Sandbox([], scratch=work, mode=isolation, hide=hide) as sandbox:
         for test in tests:
             attempts = []
             for attempt in range(STATISTICAL_ATTEMPTS if test.statistical else 1):
