@@ -1,6 +1,8 @@
 // bvh-benchmark [--csv FILE] [--quick]: the flat primitive loop that caustic's Scene uses
 // against a bounding volume hierarchy, over 1 to 10,000 spheres, closest-hit queries, one
-// thread, measured side by side (alternating rounds, median of 5). The evidence behind
+// thread, measured side by side (alternating rounds, median of 5, the thread's CPU time so
+// that other work on a shared machine does not count; the machine is printed and written
+// into every CSV row). The evidence behind
 // "the course scenes need no BVH" (handouts/performance.md).
 //
 // Two series: "spheres" (N spheres in a cube, rays from outside into it) and "room" (the
@@ -17,12 +19,13 @@
 #include "random.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 using namespace caustic;
@@ -241,12 +244,31 @@ std::vector<Ray> makeRays(bool room, int count, std::uint64_t seed)
     return rays;
 }
 
+// CPU seconds of this (single) thread: on a shared machine wall time includes the time
+// other processes hold the core, CPU time does not.
 template <typename F>
 double secondsOf(F&& f)
 {
-    const auto start = std::chrono::steady_clock::now();
+    timespec start{}, end{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &start);
     f();
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &end);
+    return double(end.tv_sec - start.tv_sec) + 1e-9 * double(end.tv_nsec - start.tv_nsec);
+}
+
+// The machine, for the notes the numbers go into: the CPU model /proc/cpuinfo names (Linux)
+// and the number of logical CPUs.
+std::string machineName()
+{
+    std::ifstream cpuinfo("/proc/cpuinfo");
+    std::string line, model = "unknown CPU";
+    while (std::getline(cpuinfo, line))
+        if (line.rfind("model name", 0) == 0 && line.find(':') != std::string::npos) {
+            model = line.substr(line.find(':') + 2);
+            break;
+        }
+    std::replace(model.begin(), model.end(), ',', ' ');  // it goes into a CSV column
+    return model + " (" + std::to_string(std::thread::hardware_concurrency()) + " logical CPUs)";
 }
 
 }  // namespace
@@ -271,9 +293,11 @@ int main(int argc, char** argv)
     std::ofstream csv;
     if (!csvPath.empty()) {
         csv.open(csvPath);
-        csv << "series,primitives,spheres,flat_ns_per_ray,bvh_ns_per_ray,flat_over_bvh,bvh_build_ms\n";
+        csv << "series,primitives,spheres,flat_ns_per_ray,bvh_ns_per_ray,flat_over_bvh,bvh_build_ms,machine\n";
     }
-    std::printf("closest-hit queries, 1 thread, median of 5 alternating rounds\n");
+    const std::string machine = machineName();
+    std::printf("machine: %s\n", machine.c_str());
+    std::printf("closest-hit queries, 1 thread, CPU time, median of 5 alternating rounds\n");
     std::printf("%-8s %9s %14s %14s %10s\n", "series", "spheres", "flat ns/ray", "BVH ns/ray", "flat/BVH");
     for (const bool room : {false, true}) {
         const char* series = room ? "room" : "spheres";
@@ -315,7 +339,7 @@ int main(int argc, char** argv)
             std::printf("%-8s %9d %14.1f %14.1f %10.2f\n", series, n, flatNs, treeNs, flatNs / treeNs);
             if (csv)
                 csv << series << ',' << primitives.size() << ',' << n << ',' << flatNs << ',' << treeNs << ','
-                    << flatNs / treeNs << ',' << buildSeconds * 1e3 << '\n';
+                    << flatNs / treeNs << ',' << buildSeconds * 1e3 << ',' << machine << '\n';
         }
         std::printf("  %s: the BVH is faster from %d spheres on (-1: not within the counts)\n", series, crossing);
     }

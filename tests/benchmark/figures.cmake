@@ -1,6 +1,6 @@
 # The charts and handout figures (tests/benchmark/make_figures.py), opt-in:
-#   cmake --build --preset default --target figures        (about 15 minutes on 2 cores)
-#   cmake --build --preset default --target benchmark-bvh  (the flat loop against a BVH only)
+#   cmake --build --preset default --target figures        (17.7 CPU-minutes: 9 minutes on 2 idle cores)
+#   cmake --build --preset default --target benchmark-bvh  (the flat loop against a BVH only, 5 s)
 # and the unit test that every figure a handout links exists.
 
 add_executable(bvh-benchmark EXCLUDE_FROM_ALL "${CMAKE_CURRENT_LIST_DIR}/bvh_benchmark.cpp")
@@ -59,7 +59,7 @@ if(CAUSTIC_FIGURES_PYTHON)
             --bin "${CMAKE_BINARY_DIR}/bin" --source "${PROJECT_SOURCE_DIR}" --work "${CMAKE_BINARY_DIR}/figures-work"
     DEPENDS trace-reference image-error stability-report bvh-benchmark ${caustic_figure_variants}
     USES_TERMINAL
-    COMMENT "Charts and handout figures into handouts/figures/ and tests/docs/figures/ (about 15 minutes)")
+    COMMENT "Charts and handout figures into handouts/figures/ and tests/docs/figures/ (17.7 CPU-minutes: 9 minutes on 2 idle cores)")
 else()
   add_custom_target(figures
     COMMAND "${CMAKE_COMMAND}" -E echo "figures: needs a python3 with numpy and matplotlib (apt-get install python3-matplotlib)"

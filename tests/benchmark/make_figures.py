@@ -4,7 +4,8 @@
     cmake --build build --target figures
     # or: /usr/bin/python3 tests/benchmark/make_figures.py --bin build/bin --source . --work build/figures-work
 
-About 15 minutes on 2 idle cores. Every render uses --threads 2, and its seconds are its
+17.7 CPU-minutes, i.e. about 9 minutes on 2 idle cores (measured: 1061 CPU-seconds; the
+BVH part alone 5 s, --plot-only 3 s). Every render uses --threads 2, and its seconds are its
 CPU time / 2: its wall time on 2 idle cores, which stays the same on a shared machine. Each
 chart is drawn from a CSV written beside it; --plot-only redraws them without rendering.
 Writes:
@@ -262,19 +263,24 @@ def plot_speed(csv_path, out_dir, source):
         measurable = b >= 0.1 * smallest  # else the bias estimate is lost in the noise
         ax.set_ylim(min(min(all_e), b if measurable else min(all_e)) / 2, max(all_e) * 2)
         color = styles[default_photon]["color"]
+        label_box = dict(facecolor="white", alpha=0.85, edgecolor="none", pad=1)  # readable over the curves
         if measurable:
             ax.axhline(b, color=color, ls=":", lw=1)
             ax.annotate(f"bias floor of the photon defaults ({b:.2g})", (ax.get_xlim()[0] * 1.1, b * 1.12),
-                        fontsize=7, color=color)
+                        fontsize=7, color=color, bbox=label_box)
         else:
             ax.annotate("photon defaults: bias below their noise", (ax.get_xlim()[0] * 1.1, ax.get_ylim()[0] * 1.3),
                         fontsize=7, color=color)
         if not measurable:  # no crossing to claim
             t_cross = None
+        # Beyond path tracing's slowest measured point the crossing is the fitted a / t and
+        # b + c / t extended, not a measurement: say so.
+        measured_until = max(r["seconds"] for r in rows if r["method"] == "path")
         if t_cross and t_cross < ax.get_xlim()[1]:
             ax.axvline(t_cross, color="black", ls=":", lw=1)
-            ax.annotate(f"path tracing has the lower\nerror after {t_cross:.3g} s", (t_cross / 1.08, ax.get_ylim()[0] * 3),
-                        fontsize=7, ha="right")
+            how = "" if t_cross <= measured_until else "\n(extrapolated from the fits)"
+            ax.annotate(f"path tracing has the lower\nerror after {t_cross:.3g} s{how}",
+                        (t_cross / 1.08, ax.get_ylim()[0] * 3), fontsize=7, ha="right", bbox=label_box)
         else:
             text = (f"path tracing overtakes the photon defaults\nafter ~{t_cross:.3g} s (extrapolated)" if t_cross
                     else "no crossing measurable: the photon\ndefaults' bias is below their noise")
@@ -384,7 +390,7 @@ def plot_parameters(csv_path, out_dir, source):
         ax.set_ylabel("relMSE, 4 passes (median of 3 seeds)")
         ax.grid(True, which="both", alpha=0.25)
         twin = ax.twinx()
-        twin.plot(values, med("seconds"), "x-", color="tab:green", alpha=0.7, label="seconds")
+        twin.plot(values, med("seconds"), "x-", color="tab:green", alpha=0.7, label="seconds (right axis)")
         twin.set_ylabel("seconds on 2 cores (CPU time / 2)", color="tab:green")
         twin.set_ylim(0, max(med("seconds")) * 1.3)  # from 0: the time's noise is not a trend
         default = {"k": PHOTON_DEFAULTS["k"], "max radius": PHOTON_DEFAULTS["radius"],
@@ -392,7 +398,8 @@ def plot_parameters(csv_path, out_dir, source):
         ax.axvline(default, color="grey", lw=0.8, ls=":")
         ax.set_title(f"photon mapping: {parameter} (default {default:g})", fontsize=10)
         if parameter == "k":
-            ax.legend(fontsize=7, loc="lower right")
+            lines = ax.get_legend_handles_labels()[0] + twin.get_legend_handles_labels()[0]
+            ax.legend(lines, [line.get_label() for line in lines], fontsize=7, loc="lower right")
     fig.tight_layout()
     fig.savefig(os.path.join(out_dir, "photon-parameters.png"), dpi=100)
     plt.close(fig)
@@ -436,17 +443,19 @@ def plot_stability(out_dir, notes_path):
             lo.append(m - min(errors))
             hi.append(max(errors) - m)
         ax.bar(xs, meds, width, yerr=[lo, hi], capsize=2, label=method, color=colors[j % 10], log=True)
-        for x, m in zip(xs, meds):
-            if m <= 1e-8:
-                ax.annotate("0", (x, 2e-8), ha="center", fontsize=6)
+        for x, method_scene in zip(xs, [s for s in scenes if table.get((s, method))]):
+            group = table[(method_scene, method)]
+            if statistics.median(r["relMSE"] for r in group) <= 1e-8:
+                exact = all(r["relMSE"] == 0 for r in group)
+                ax.annotate("0" if exact else "<", (x, 2e-8), ha="center", fontsize=6)
     ax.set_xticks(range(len(scenes)))
     ax.set_xticklabels(scenes, rotation=20, fontsize=8)
     ax.set_ylabel("relMSE against the scene's reference\n(median of 8 seeds, min-max bars)")
     ax.set_ylim(1e-8, 1e4)
     ax.legend(fontsize=7, ncol=3)
     bad = int(sum(r["badSamples"] + r["nonFinitePixels"] + r["negativePixels"] for g in table.values() for r in g))
-    ax.set_title(f"stability suite, 32 x 32 pixels: relMSE per scene and method ('0': exact); NaN, Inf or negative "
-                 f"samples in all runs: {bad}", fontsize=10)
+    ax.set_title(f"stability suite, 32 x 32 pixels: relMSE per scene and method ('0': exactly 0 in every run, '<': "
+                 f"median below 1e-8); NaN, Inf or negative samples in all runs: {bad}", fontsize=10)
     ax.grid(True, axis="y", which="both", alpha=0.25)
     fig.tight_layout()
     fig.savefig(os.path.join(out_dir, "stability.png"), dpi=100)
@@ -532,6 +541,9 @@ def plot_bvh(csv_path, out_dir, source):
     axes[1].set_ylabel("flat loop time / BVH time (> 1: the BVH wins)")
     axes[1].legend(fontsize=7)
     axes[1].grid(True, which="both", alpha=0.25)
+    machine = rows[0].get("machine") or "machine not recorded"
+    fig.suptitle(f"the flat primitive loop against a BVH: closest-hit queries, 1 thread, the thread's CPU time, "
+                 f"median of 5 rounds; {machine}", fontsize=10)
     fig.tight_layout()
     fig.savefig(os.path.join(out_dir, "bvh-vs-flat.png"), dpi=100)
     plt.close(fig)
