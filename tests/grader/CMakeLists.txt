@@ -61,3 +61,9 @@ add_test(NAME "grader: a fix-(a) submission (two-call lights) earns every point 
           --build "${CMAKE_BINARY_DIR}" --work "${CMAKE_CURRENT_BINARY_DIR}/grading")
 set_tests_properties("grader: a fix-(a) submission (two-call lights) earns every point of A1.2, A1.3 and A1.5"
                      PROPERTIES LABELS "grader" TIMEOUT 1800)
+
+# The manifest's views and alsoRuns, and the blame hint they drive: no build, no render.
+add_test(NAME "grader: cases of tasks sharing a file render views of one task, and the hint blames the task that fails alone"
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/test_manifest.py")
+set_tests_properties("grader: cases of tasks sharing a file render views of one task, and the hint blames the task that fails alone"
+                     PROPERTIES LABELS "unit;grader")

@@ -12,7 +12,9 @@ grading seeds (every test case, each with its own seed), and reports:
   - pooled over all block, region and image tests: how often |z| exceeded 3, 4 and the
     threshold, against the normal law's rate, which tells whether the tails are calibrated
     far beyond what a few hundred gradings can show directly.
-Writes DIR/fairness.csv (one row per seed and case) and DIR/fairness.md.
+Writes DIR/fairness.csv (one row per seed and case) and DIR/fairness.md after every
+completed grading; run again with the same DIR, it keeps the gradings already there and
+grades only the seeds still missing (a study of hours survives an interruption).
 """
 from __future__ import annotations
 
@@ -79,10 +81,13 @@ def main():
         return seed, case, comparison, None
 
     seeds = [arguments.first_seed + i for i in range(arguments.seeds)]
-    jobs = [(seed, case) for seed in seeds for case in manifest.cases]
-    rows, failures_by_seed = [], {}
-    exceed = {"3": 0, "4": 0, "critical": 0}
-    tests = 0
+    rows, failures_by_seed = _completed_rows(arguments.out / "fairness.csv", manifest, seeds)
+    done_seeds = {int(r["seed"]) for r in rows}
+    exceed = {key: sum(int(r[f"above{key}"]) for r in rows) for key in ("3", "4", "critical")}
+    tests = sum(int(r["tests"]) for r in rows)
+    jobs = [(seed, case) for seed in seeds if seed not in done_seeds for case in manifest.cases]
+    if done_seeds:
+        print(f"resuming: {len(done_seeds)} gradings already in {arguments.out / 'fairness.csv'}", file=sys.stderr)
     def write_files(seeds_done):
         with open(arguments.out / "fairness.csv", "w", newline="") as out:
             writer = csv.DictWriter(out, fieldnames=list(rows[0]))
@@ -119,12 +124,38 @@ def main():
             exceed["critical"] += sum(z > comparison["criticalZ"] for z in zs)
             failures_by_seed.setdefault(seed, []).append(case.id) if not comparison["passed"] else None
             rows.append({"seed": seed, "case": case.id, "passed": comparison["passed"], "maxAbsZ": round(max(zs), 3),
-                         "criticalZ": round(comparison["criticalZ"], 3)})
+                         "criticalZ": round(comparison["criticalZ"], 3), "tests": len(zs),
+                         "above3": sum(z > 3 for z in zs), "above4": sum(z > 4 for z in zs),
+                         "abovecritical": sum(z > comparison["criticalZ"] for z in zs)})
             if (done + 1) % len(manifest.cases) == 0:  # a grading complete: the files say so at once
-                write_files((done + 1) // len(manifest.cases))
+                write_files(len(done_seeds) + (done + 1) // len(manifest.cases))
                 print(f"{done + 1} of {len(jobs)} renders, {time.monotonic() - start:.0f} s", file=sys.stderr)
     shutil.rmtree(scratch, ignore_errors=True)
     print("\n".join(write_files(len(seeds))))
+
+
+def _completed_rows(csv_file: pathlib.Path, manifest, seeds: list[int]) -> tuple[list[dict], dict]:
+    """The rows of the gradings a previous run completed (every case of the manifest present;
+    a grading cut off half way is graded again), and the failed cases of each seed."""
+    if not csv_file.is_file():
+        return [], {}
+    with open(csv_file, newline="") as source:
+        old = list(csv.DictReader(source))
+    if not old or "tests" not in old[0]:
+        return [], {}  # written before the counts were kept: start again
+    case_ids = {c.id for c in manifest.cases}
+    rows, failures = [], {}
+    for seed in seeds:
+        mine = [r for r in old if int(r["seed"]) == seed]
+        if {r["case"] for r in mine} != case_ids:
+            continue
+        for r in mine:
+            r["passed"] = r["passed"] == "True"
+            r["maxAbsZ"], r["criticalZ"] = float(r["maxAbsZ"]), float(r["criticalZ"])
+            if not r["passed"]:
+                failures.setdefault(seed, []).append(r["case"])
+        rows += mine
+    return rows, failures
 
 
 if __name__ == "__main__":
