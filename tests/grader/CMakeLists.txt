@@ -38,8 +38,10 @@ add_custom_target(gradescope-zip
 
 # ---- The grader (grade.py, issue 7): fair to the reference, "not implemented" for the ------
 # skeleton, stale references refused, results that survive a kill, batches, self-check agreement,
-# unit-test cases that blame their own task.
-foreach(suite ReferenceTests SkeletonTests StaleReferenceTests RobustnessTests UnitTestCaseTests)
+# unit-test cases that blame their own task, a submission that cannot read the grader's files
+# in any isolation mode (IsolationTests).
+foreach(suite ReferenceTests SkeletonTests StaleReferenceTests RobustnessTests UnitTestCaseTests
+              IsolationTests)
   set(name "grader: ${suite}")
   add_test(NAME "${name}"
     COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/test_grading.py"

@@ -16,6 +16,7 @@ import csv
 import json
 import os
 import pathlib
+import re
 import secrets
 import shutil
 import signal
@@ -218,6 +219,78 @@ class RobustnessTests(unittest.TestCase):
         self.assertEqual(carol["tests"][0]["status"], "failed")
         self.assertIn("sampling.cpp", carol["tests"][0]["output"])
         self.assertIn("error", carol["tests"][0]["output"])
+
+
+    def test_a_folder_that_is_not_there_is_graded_zero_with_a_reason(self):
+        # The one bad submission a batch cannot hold (a batch is the folders that exist).
+        out = fresh("missing-folder")
+        grade("--submission", str(WORK / "no-such-submission"), "--out", str(out))
+        document = load(out)
+        build, *cases = document["tests"]
+        self.assertEqual(document["score"], 0)
+        self.assertEqual(build["status"], "failed")
+        self.assertIn("does not exist", build["output"])
+        self.assertTrue(cases and all(t["status"] == "failed" and t["score"] == 0 for t in cases))
+
+
+class IsolationTests(unittest.TestCase):
+    """The reads-references fixture (it looks for the references, the hidden cases, the
+    manifest and the reference solution, and prints what it could read) graded in each
+    isolation mode this machine has: its build, render and unit tests run with
+    private_paths.py hidden, so it reads none of them and still scores full marks."""
+
+    def grade_in(self, mode: str) -> tuple[dict, pathlib.Path]:
+        sys.path.insert(0, str(ROOT / "tests" / "grader"))
+        sys.path.insert(0, str(ROOT / "tests" / "grader" / "fixtures"))
+        import bad_submissions
+        from sandbox import Sandbox, SandboxError
+        probe = fresh(f"isolation-{mode}") / "probe"
+        probe.parent.mkdir()
+        probe.parent.chmod(0o755)  # the sandbox's user must reach its scratch below
+        try:
+            with Sandbox([], probe, mode=mode) as sandbox:
+                sandbox.isolation
+        except SandboxError as error:
+            self.skipTest(f"mode {mode} does not work here: {error}")
+        folder = bad_submissions.materialize("reads-references", probe.parent)
+        out = probe.parent / "out"
+        grade("--submission", str(folder), "--out", str(out), "--isolation", mode, "--cases", "A1.1-diffuse-box",
+              "A1.1-unit-tests")
+        return load(out), out
+
+    def assert_nothing_read(self, mode: str, isolation: str):
+        document, out = self.grade_in(mode)
+        self.assertIn(isolation, document["extra_data"]["isolation"])
+        lost = [t["name"] + ": " + t["output"][:300] for t in document["tests"] if t["status"] != "passed"]
+        self.assertEqual(lost, [])
+        log = (out / "cases" / "A1.1-diffuse-box" / "trace.log").read_text()
+        counts = re.search(r"reads-references: (\d+) files found, (\d+) read", log)
+        self.assertIsNotNone(counts, log[-2000:])
+        self.assertEqual(counts.group(2), "0", log[-2000:])
+        return log
+
+    def test_bubblewrap_shows_none_of_the_grader_s_files(self):
+        log = self.assert_nothing_read("bubblewrap", "bubblewrap")
+        self.assertIn("0 files found", log)  # not even their names: they are not in its view
+
+    def test_the_unprivileged_user_cannot_read_them(self):
+        if os.geteuid() != 0:
+            self.skipTest("the unprivileged-user mode needs the grader to run as root")
+        secrets_before = {p: p.stat().st_mode for p in private_files()}
+        try:
+            self.assert_nothing_read("user", "unprivileged user")
+        finally:  # user mode protect()s them (0700, root): give the checkout its modes back
+            for path, mode in secrets_before.items():
+                path.chmod(mode)
+
+
+def private_files() -> list:
+    sys.path.insert(0, str(ROOT / "tests" / "grader"))
+    sys.path.insert(0, str(ROOT / "skeleton" / "grading"))
+    from casework import manifest as manifest_module
+    from private_paths import private_paths
+    toolchain = json.loads((BUILD / "grading" / "toolchain.json").read_text())
+    return private_paths(toolchain, manifest_module.load(ASSIGNMENT))
 
 
 def main():
