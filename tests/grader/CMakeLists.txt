@@ -34,6 +34,18 @@ add_custom_target(gradescope-zip
   COMMAND Python3::Interpreter "${gradescope}/tools/make_gradescope_zip.py"
           --out "${CMAKE_BINARY_DIR}/gradescope/autograder.zip"
   COMMENT "The Gradescope autograder zip: build/gradescope/autograder.zip" VERBATIM)
+# Opt-in: `grade --batch --jobs 2` over every bad submission plus the reference (39 minutes
+# on 2 shared cores, tests/docs/hostile-submissions.md; it prints the wall seconds and the
+# grader's peak memory):
+# cmake --preset default -DCAUSTIC_GRADER_BATCH=ON && ctest --preset default -L grader-batch
+option(CAUSTIC_GRADER_BATCH "Register the batch of every bad submission as a ctest entry (label grader-batch)" OFF)
+if(CAUSTIC_GRADER_BATCH)
+  set(name "grader: a batch of every bad submission and the reference grades each, the reference at full marks")
+  add_test(NAME "${name}"
+    COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/test_hostile_batch.py"
+            --build "${CMAKE_BINARY_DIR}" --work "${CMAKE_CURRENT_BINARY_DIR}/hostile" --jobs 2)
+  set_tests_properties("${name}" PROPERTIES LABELS "grader-batch" TIMEOUT 7200)
+endif()
 # ---- end of the sandbox's block ----------------------------------------------------------
 
 # ---- The grader (grade.py, issue 7): fair to the reference, "not implemented" for the ------
