@@ -19,6 +19,7 @@ grades only the seeds still missing (a study of hours survives an interruption).
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import concurrent.futures
 import csv
 import json
@@ -47,9 +48,18 @@ def main():
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--out", type=pathlib.Path, default=pathlib.Path("fairness-study"))
     parser.add_argument("--isolation", default="auto")
+    parser.add_argument("--cases", nargs="+", help="only these test cases (each keeps the whole grading's "
+                        "threshold): a study of the cases a change touched")
     arguments = parser.parse_args()
     toolchain = json.loads(arguments.toolchain.read_text())
     manifest = manifest_module.load(arguments.assignment)
+    if arguments.cases:
+        unknown = set(arguments.cases) - {c.id for c in manifest.cases}
+        if unknown:
+            raise SystemExit(f"no such test case(s): {sorted(unknown)}")
+        # case_alpha() is the whole grading's share per case: computed before the cut.
+        manifest = dataclasses.replace(manifest, cases=tuple(c for c in manifest.cases if c.id in arguments.cases),
+                                       family_alpha=1.0 - (1.0 - manifest.case_alpha()) ** len(arguments.cases))
     locks = {c.render.id: reference_files.verify(manifest, c.render) for c in manifest.cases}
     arguments.out.mkdir(parents=True, exist_ok=True)
     scratch = pathlib.Path(tempfile.mkdtemp(prefix="caustic-fairness-"))
