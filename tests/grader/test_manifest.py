@@ -58,26 +58,26 @@ class ViewTests(unittest.TestCase):
             if "A1.5" in case.tasks and case.build == "task":
                 self.assertEqual(case.also_runs, ("A1.3",), case.id)
 
+    def assert_refused(self, change, *words: str):
+        with EditedManifest(change) as folder, self.assertRaises(manifest_module.ManifestError) as caught:
+            manifest_module.load(folder)
+        for word in ("grading.json",) + words:
+            self.assertIn(word, str(caught.exception))
+
     def test_a_view_that_is_not_an_estimate_is_refused_naming_the_file(self):
         def dots(data):
             data["renders"]["cornell-box.estimate"]["view"] = "global-photons"
-        with EditedManifest(dots) as folder, self.assertRaises(manifest_module.ManifestError) as caught:
-            manifest_module.load(folder)
-        self.assertIn("grading.json", str(caught.exception))
-        self.assertIn("view must be one of", str(caught.exception))
+        self.assert_refused(dots, "view must be one of")
 
     def test_a_view_on_a_path_traced_render_is_refused(self):
         def on_path(data):
             data["renders"]["cornell-box.path"]["view"] = "direct"
-        with EditedManifest(on_path) as folder, self.assertRaises(manifest_module.ManifestError) as caught:
-            manifest_module.load(folder)
-        self.assertIn("photon mapping only", str(caught.exception))
+        self.assert_refused(on_path, "photon mapping only")
 
     def test_also_runs_may_not_name_the_case_s_own_task(self):
         def own(data):
             next(c for c in data["testCases"] if c["id"] == "A1.5-diffuse-box")["alsoRuns"] = ["A1.5"]
-        with EditedManifest(own) as folder, self.assertRaises(manifest_module.ManifestError):
-            manifest_module.load(folder)
+        self.assert_refused(own, "alsoRuns")
 
 
 class BlameHintTests(unittest.TestCase):
