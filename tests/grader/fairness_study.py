@@ -19,9 +19,9 @@ grades only the seeds still missing (a study of hours survives an interruption).
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import concurrent.futures
 import csv
+import dataclasses
 import json
 import math
 import pathlib
@@ -93,8 +93,6 @@ def main():
     seeds = [arguments.first_seed + i for i in range(arguments.seeds)]
     rows, failures_by_seed = _completed_rows(arguments.out / "fairness.csv", manifest, seeds)
     done_seeds = {int(r["seed"]) for r in rows}
-    exceed = {key: sum(int(r[f"above{key}"]) for r in rows) for key in ("3", "4", "critical")}
-    tests = sum(int(r["tests"]) for r in rows)
     jobs = [(seed, case) for seed in seeds if seed not in done_seeds for case in manifest.cases]
     if done_seeds:
         print(f"resuming: {len(done_seeds)} gradings already in {arguments.out / 'fairness.csv'}", file=sys.stderr)
@@ -105,6 +103,9 @@ def main():
             writer.writerows(rows)
         failed = len(failures_by_seed)
         low, high = clopper_pearson(failed, seeds_done)
+        # The pooled counts, summed from the rows (resumed rows included).
+        tests = sum(int(r["tests"]) for r in rows)
+        exceed = {key: sum(int(r[f"above{key}"]) for r in rows) for key in ("3", "4", "critical")}
         lines = [f"# Fairness study: the reference graded with {seeds_done} grading seeds", "",
                  f"- {len(manifest.cases)} test cases per grading, family-wise alpha {manifest.family_alpha} "
                  f"(per case {manifest.case_alpha():.3g}); {time.monotonic() - start:.0f} s on {arguments.jobs} jobs",
@@ -128,10 +129,6 @@ def main():
             if error:
                 raise SystemExit(f"the reference did not render {case.id} with seed {seed}: {error}")
             zs = [abs(z) for z in comparison["z"]]
-            tests += len(zs)
-            exceed["3"] += sum(z > 3 for z in zs)
-            exceed["4"] += sum(z > 4 for z in zs)
-            exceed["critical"] += sum(z > comparison["criticalZ"] for z in zs)
             failures_by_seed.setdefault(seed, []).append(case.id) if not comparison["passed"] else None
             rows.append({"seed": seed, "case": case.id, "passed": comparison["passed"], "maxAbsZ": round(max(zs), 3),
                          "criticalZ": round(comparison["criticalZ"], 3), "tests": len(zs),

@@ -164,7 +164,7 @@ def _render(render_id: str, entry: dict, defaults: dict, folder: pathlib.Path, f
         regions.append((region["name"], tuple(rect)))
     photon = {key: entry[key] for key in PHOTON_SETTINGS if key in entry}
     _require(method == "photon" or "view" not in entry, file, f"{where}: a view is for photon mapping only")
-    _require(entry.get("view", "direct") in GRADEABLE_VIEWS, file,
+    _require("view" not in entry or entry["view"] in GRADEABLE_VIEWS, file,
              f"{where}: view must be one of {GRADEABLE_VIEWS}, not {entry.get('view')!r}")
     return Render(render_id, scene, method, value["width"], value["height"], value["blockSize"], spp, passes,
                   photon, tuple(regions), hidden)
