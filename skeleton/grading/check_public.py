@@ -10,7 +10,10 @@ From skeleton/, after `cmake --build build`:
 It renders each visible case of ../assignments/monte-carlo/grading.json with build/bin/trace,
 compares the image with the shipped reference using build/bin/compare-images (the very
 program and thresholds the grader uses) and writes out/public-tests/report.html (pictures
-of where and how your image differs) and results.json. One difference from the grader:
+of where and how your image differs) and results.json. As in the grader, a case whose image
+is rejected is rendered once more with fresh seeds, and fails only if that second image is
+rejected again in one of the same tests (casework/evaluate.py, judge_case): chance does
+not repeat itself, a bug does. One difference from the grader:
 here every case is rendered with all of your files, while the grader builds each task's
 cases with the reference's files for the other tasks. So a bug in A1.1 fails the A1.5
 cases here too; fix the earliest failing task first. The end-to-end cases are the same.
@@ -80,19 +83,32 @@ def main(argv=None) -> int:
         shutil.rmtree(case_dir, ignore_errors=True)
         case_dir.mkdir(parents=True)
         case_seed = manifest.case_seed(seed, case)
-        image = case_dir / "render.exr"
-        run = subprocess.run([str(trace), str(case.render.scene), "-o", str(image)] +
-                             case.render.trace_arguments(case_seed), capture_output=True, text=True,
-                             timeout=case.time_limit * 4)
-        (case_dir / "trace.log").write_text(run.stdout + run.stderr)
-        if run.returncode != 0 or not image.is_file():
-            verdict = evaluate.failed_run("crashed", f"trace exited with status {run.returncode}",
-                                          [run.stderr.strip()[-1500:]])
-        else:
-            exr, stats = files_of(manifest, case.render)
-            comparison = evaluate.run_compare(str(compare), stats, exr, image, case.render.units,
-                                              manifest.case_alpha(), threshold_scale(entry), case_dir)
-            verdict = evaluate.judge(comparison, case.tasks, case.render.spp * case.render.passes)
+        exr, stats = files_of(manifest, case.render)
+
+        def render(render_seed: int, folder: pathlib.Path, case=case):
+            image = folder / "render.exr"
+            try:
+                run = subprocess.run([str(trace), str(case.render.scene), "-o", str(image)] +
+                                     case.render.trace_arguments(render_seed), capture_output=True, text=True,
+                                     timeout=case.time_limit * 4)
+            except subprocess.TimeoutExpired:
+                return None, evaluate.failed_run("crashed", f"trace ran past {case.time_limit * 4:g} s", [])
+            (folder / "trace.log").write_text(run.stdout + run.stderr)
+            if run.returncode != 0 or not image.is_file():
+                return None, evaluate.failed_run("crashed", f"trace exited with status {run.returncode}",
+                                                 [run.stderr.strip()[-1500:]])
+            return image, None
+
+        def compare_image(image: pathlib.Path, folder: pathlib.Path, first, case=case, exr=exr, stats=stats,
+                          entry=entry):
+            return evaluate.run_compare(str(compare), stats, exr, image, case.render.units, manifest.case_alpha(),
+                                        threshold_scale(entry), folder,
+                                        confirm=(first, manifest.confirm_alpha) if first else None)
+
+        # The grader's own steps (casework/evaluate.py): a rejected case is rendered again
+        # with fresh seeds and fails only if the second render confirms the first.
+        verdict = evaluate.judge_case(case, (case_seed, manifest.confirm_seed(seed, case)), case_dir, render,
+                                      compare_image)
         case_dirs[case.title] = case_dir
         results.add(case.title, case.points if verdict.passed else 0.0, case.points, verdict.passed,
                     "\n".join([verdict.summary] + verdict.details), case.visibility,

@@ -7,6 +7,10 @@
 //                       [--alpha A] [--threshold-scale S] [--reference-image REF.exr]
 //       Tests a render of N units against the reference: DIR/comparison.json (the verdict)
 //       and pictures. Exit 0 when the comparison was made, whatever it found.
+//       With --confirm FIRST.json [--confirm-alpha A]: SUB.exr is a second, independent
+//       render of a case whose first comparison (FIRST.json) rejected; comparison.json gets
+//       a "confirmation" section: the first's rejected tests, tested again one-sided on this
+//       render (image_statistics.h, confirmRejections).
 //   compare-images diff A.exr B.exr [--block 16] [--alpha 0.01] [--out DIR]
 //       Two renders of one scene (say yours and a shipped reference), block by block, with
 //       the noise measured on the image of more samples. A quick look (handouts/faq.md).
@@ -81,14 +85,17 @@ int reference(int argc, char** argv)
 
 int test(int argc, char** argv)
 {
-    std::string referencePath, imagePath, outDir, referenceImagePath;
+    std::string referencePath, imagePath, outDir, referenceImagePath, confirmPath;
+    double confirmAlpha = 0.001;
     ComparisonSettings settings;
     po::options_description options;
     options.add_options()("reference", po::value(&referencePath)->required())(
         "units", po::value(&settings.submissionUnits)->required())("image", po::value(&imagePath)->required())(
         "out", po::value(&outDir)->required())("alpha", po::value(&settings.familyAlpha))(
-        "threshold-scale", po::value(&settings.thresholdScale))("reference-image", po::value(&referenceImagePath));
+        "threshold-scale", po::value(&settings.thresholdScale))("reference-image", po::value(&referenceImagePath))(
+        "confirm", po::value(&confirmPath))("confirm-alpha", po::value(&confirmAlpha));
     parse(argc, argv, options, {});
+    if (!(confirmAlpha > 0 && confirmAlpha < 1)) throw std::runtime_error("--confirm-alpha must be in (0, 1)");
     if (!(settings.submissionUnits >= 1)) throw std::runtime_error("--units must be at least 1");
     if (!(settings.thresholdScale >= 1)) throw std::runtime_error("--threshold-scale must be at least 1");
 
@@ -118,6 +125,14 @@ int test(int argc, char** argv)
     // The render's own account of itself (stubs reached, bad samples, sample count): for the
     // grader to read as data, never as a verdict.
     verdict.as_object()["header"] = metadataToJson(submission.metadata);
+    if (!confirmPath.empty()) {
+        const Confirmation confirmation =
+            confirmRejections(rejectedTestsFromJson(referenceStats, readJsonFile(confirmPath)), comparison,
+                              confirmAlpha, settings.thresholdScale, fewestDegreesOfFreedom(referenceStats));
+        verdict.as_object()["confirmation"] = confirmationToJson(referenceStats, confirmation);
+        std::printf("confirmation: %d of %zu tests the first render rejected rejected again at one-sided z > %.2f\n",
+                    confirmation.confirmedCount, confirmation.tests.size(), confirmation.criticalZ);
+    }
     writePreviewPng(out / "submission.png", submission);
     writeBlockMapPng(out / "blocks.png", referenceStats, comparison);
     if (!referenceImagePath.empty()) {
@@ -209,6 +224,7 @@ int main(int argc, char** argv)
         "usage: compare-images reference --layout L.json --units N --out REF.json [--mean-out M.exr] IMAGE.exr...\n"
         "       compare-images test --reference REF.json --units N --image SUB.exr --out DIR [--alpha A]\n"
         "                           [--threshold-scale S] [--reference-image REF.exr]\n"
+        "                           [--confirm FIRST.json [--confirm-alpha A]]\n"
         "       compare-images diff A.exr B.exr [--block 16] [--alpha 0.01] [--out DIR]\n";
     if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
         std::cout << usage;

@@ -96,23 +96,31 @@ ReferenceStatistics referenceFromJson(const json::value& value)
     return reference;
 }
 
+namespace {
+
+// One test as the verdict's files show it.
+json::object testRow(const ReferenceStatistics& reference, const AreaTest& test)
+{
+    const TestedArea& area = reference.areas[std::size_t(test.area)];
+    const double ratio = test.referenceMean != 0.0 ? test.submissionMean / test.referenceMean : 0.0;
+    return json::object{{"area", area.name},
+                        {"kind", area.kind},
+                        {"rect", json::array{area.rect.x0, area.rect.y0, area.rect.x1, area.rect.y1}},
+                        {"channel", kChannelNames[test.channel]},
+                        {"submission", test.submissionMean},
+                        {"reference", test.referenceMean},
+                        {"ratio", ratio},
+                        {"standardError", test.standardError},
+                        {"z", finite(test.z)},
+                        {"rejected", test.rejected}};
+}
+
+}  // namespace
+
 json::value comparisonToJson(const ReferenceStatistics& reference, const Comparison& comparison,
                              const ComparisonSettings& settings)
 {
-    auto row = [&](const AreaTest& test) {
-        const TestedArea& area = reference.areas[std::size_t(test.area)];
-        const double ratio = test.referenceMean != 0.0 ? test.submissionMean / test.referenceMean : 0.0;
-        return json::object{{"area", area.name},
-                            {"kind", area.kind},
-                            {"rect", json::array{area.rect.x0, area.rect.y0, area.rect.x1, area.rect.y1}},
-                            {"channel", kChannelNames[test.channel]},
-                            {"submission", test.submissionMean},
-                            {"reference", test.referenceMean},
-                            {"ratio", ratio},
-                            {"standardError", test.standardError},
-                            {"z", finite(test.z)},
-                            {"rejected", test.rejected}};
-    };
+    auto row = [&](const AreaTest& test) { return testRow(reference, test); };
     json::array rejected, worst, regions, allZ;
     std::vector<const AreaTest*> sorted;
     for (const AreaTest& test : comparison.tests) {
@@ -147,6 +155,42 @@ json::value comparisonToJson(const ReferenceStatistics& reference, const Compari
                         {"regions", regions},
                         {"blockZ", blockZ},
                         {"z", allZ}};
+}
+
+std::vector<AreaTest> rejectedTestsFromJson(const ReferenceStatistics& reference, const json::value& value)
+{
+    std::vector<AreaTest> tests;
+    for (const json::value& item : value.at("rejected").as_array()) {
+        const json::object& row = item.as_object();
+        const std::string name = json::value_to<std::string>(row.at("area"));
+        const std::string channel = json::value_to<std::string>(row.at("channel"));
+        AreaTest test;
+        test.area = -1;
+        for (std::size_t a = 0; a < reference.areas.size(); ++a)
+            if (reference.areas[a].name == name) test.area = int(a);
+        test.channel =
+            int(std::find(std::begin(kChannelNames), std::end(kChannelNames), channel) - std::begin(kChannelNames));
+        if (test.area < 0 || test.channel > 2)
+            throw std::runtime_error("the first comparison rejects '" + name + "' " + channel +
+                                     ", which the reference statistics do not test");
+        test.z = row.at("z").to_number<double>();
+        test.rejected = true;
+        tests.push_back(test);
+    }
+    return tests;
+}
+
+json::value confirmationToJson(const ReferenceStatistics& reference, const Confirmation& confirmation)
+{
+    json::array rows;
+    for (std::size_t i = 0; i < confirmation.tests.size(); ++i) {
+        json::object row = testRow(reference, confirmation.tests[i]);
+        row["firstZ"] = finite(confirmation.firstZ[i]);
+        rows.push_back(row);
+    }
+    return json::object{{"confirmed", confirmation.confirmed()},         {"tests", int(confirmation.tests.size())},
+                        {"confirmedCount", confirmation.confirmedCount}, {"criticalZ", confirmation.criticalZ},
+                        {"confirmAlpha", confirmation.confirmAlpha},     {"rows", rows}};
 }
 
 json::object metadataToJson(const ImageMetadata& metadata)

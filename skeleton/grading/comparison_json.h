@@ -21,6 +21,13 @@ ReferenceStatistics referenceFromJson(const boost::json::value& json);
 boost::json::value comparisonToJson(const ReferenceStatistics& reference, const Comparison& comparison,
                                     const ComparisonSettings& settings);
 
+// The rejected tests of a comparison.json written by comparisonToJson (area and channel by
+// name, z), for confirmRejections. Throws when a name is not one of the reference's.
+std::vector<AreaTest> rejectedTestsFromJson(const ReferenceStatistics& reference, const boost::json::value& json);
+
+// The confirmation's section of the second render's comparison.json.
+boost::json::value confirmationToJson(const ReferenceStatistics& reference, const Confirmation& confirmation);
+
 // An image's header attributes, text and numbers, as one object.
 boost::json::object metadataToJson(const ImageMetadata& metadata);
 

@@ -3,6 +3,7 @@
 #include <boost/math/distributions/normal.hpp>
 #include <boost/math/distributions/students_t.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -141,14 +142,59 @@ std::vector<std::string> imageProblems(const ChannelImage& image, const std::str
     return problems;
 }
 
-double criticalValue(double familyAlpha, int tests, double degreesOfFreedom)
+namespace {
+
+// The upper quantile of Student's t (normal when the degrees are many) at the Sidak level of
+// `tests` tests at family-wise `alpha`, split over `sides` tails.
+double sidakQuantile(double familyAlpha, int tests, double degreesOfFreedom, int sides)
 {
     if (!(familyAlpha > 0.0 && familyAlpha < 1.0) || tests < 1)
-        throw std::runtime_error("criticalValue needs 0 < alpha < 1 and at least one test");
+        throw std::runtime_error("a critical value needs 0 < alpha < 1 and at least one test");
     const double perTest = -std::expm1(std::log1p(-familyAlpha) / tests);  // Sidak, accurate for tiny levels
-    const double upper = perTest / 2.0;  // two-sided
+    const double upper = perTest / sides;
     if (degreesOfFreedom > 1e6) return boost::math::quantile(boost::math::complement(boost::math::normal(), upper));
     return boost::math::quantile(boost::math::complement(boost::math::students_t(degreesOfFreedom), upper));
+}
+
+}  // namespace
+
+double criticalValue(double familyAlpha, int tests, double degreesOfFreedom)
+{
+    return sidakQuantile(familyAlpha, tests, degreesOfFreedom, 2);
+}
+
+double oneSidedCriticalValue(double familyAlpha, int tests, double degreesOfFreedom)
+{
+    return sidakQuantile(familyAlpha, tests, degreesOfFreedom, 1);
+}
+
+double fewestDegreesOfFreedom(const ReferenceStatistics& reference)
+{
+    double fewest = 1e300;
+    for (const AreaReference& value : reference.values) fewest = std::min(fewest, value.degreesOfFreedom);
+    return fewest;
+}
+
+Confirmation confirmRejections(const std::vector<AreaTest>& firstRejected, const Comparison& second,
+                               double confirmAlpha, double thresholdScale, double degreesOfFreedom)
+{
+    Confirmation result;
+    result.confirmAlpha = confirmAlpha;
+    if (firstRejected.empty()) return result;
+    result.criticalZ =
+        oneSidedCriticalValue(confirmAlpha, int(firstRejected.size()), degreesOfFreedom) * thresholdScale;
+    for (const AreaTest& first : firstRejected) {
+        const std::size_t index = std::size_t(first.area) * 3 + std::size_t(first.channel);
+        if (index >= second.tests.size())
+            throw std::runtime_error("the first comparison names a test the second does not have");
+        AreaTest test = second.tests[index];
+        // Same direction only: a block too bright in one render and too dark in the other is noise.
+        test.rejected = first.z > 0 ? test.z > result.criticalZ : test.z < -result.criticalZ;
+        result.confirmedCount += test.rejected;
+        result.tests.push_back(test);
+        result.firstZ.push_back(first.z);
+    }
+    return result;
 }
 
 Comparison compareWithReference(const ReferenceStatistics& reference, const ChannelImage& submission,
@@ -156,9 +202,8 @@ Comparison compareWithReference(const ReferenceStatistics& reference, const Chan
 {
     Comparison result;
     result.testCount = int(reference.areas.size()) * 3;
-    double fewestDegrees = 1e300;
-    for (const AreaReference& value : reference.values) fewestDegrees = std::min(fewestDegrees, value.degreesOfFreedom);
-    result.criticalZ = criticalValue(settings.familyAlpha, result.testCount, fewestDegrees) * settings.thresholdScale;
+    result.criticalZ = criticalValue(settings.familyAlpha, result.testCount, fewestDegreesOfFreedom(reference)) *
+                       settings.thresholdScale;
     for (std::size_t a = 0; a < reference.areas.size(); ++a) {
         const AreaReference& value = reference.values[a];
         for (int c = 0; c < 3; ++c) {

@@ -109,6 +109,35 @@ double criticalValue(double familyAlpha, int tests, double degreesOfFreedom);
 Comparison compareWithReference(const ReferenceStatistics& reference, const ChannelImage& submission,
                                 const ComparisonSettings& settings);
 
+// A failure must reproduce. Where the reference's renders have heavy tails (a rare bright
+// path inside one pass, caustics found by chance), a correct render now and then crosses
+// the threshold in one block; a bug crosses it in every render. So a rejected comparison is
+// checked on a second, independent render (fresh seeds): each test the first rejected is
+// tested again on the second, one-sided, in the direction it failed, Sidak-corrected over
+// those tests at `confirmAlpha`. The case fails only if at least one is confirmed. For a
+// correct render that is at most P(first rejects) x confirmAlpha; a bug whose shift is
+// beyond the first threshold clears the lower second one almost always (measured in
+// tests/docs/mutants.md and tests/docs/grader.md).
+struct Confirmation {
+    std::vector<AreaTest> tests;  // the second render's tests of what the first rejected; rejected = confirmed
+    std::vector<double> firstZ;  // parallel to tests: the first render's z
+    double criticalZ = 0;  // one-sided, in the first's direction
+    double confirmAlpha = 0;
+    int confirmedCount = 0;
+    bool confirmed() const { return confirmedCount > 0; }
+};
+
+// The one-sided Sidak threshold for `tests` tests at family-wise `alpha`.
+double oneSidedCriticalValue(double familyAlpha, int tests, double degreesOfFreedom);
+
+// `firstRejected`: the first render's rejected tests (area, channel and z are read);
+// `second`: the whole comparison of the second render.
+Confirmation confirmRejections(const std::vector<AreaTest>& firstRejected, const Comparison& second,
+                               double confirmAlpha, double thresholdScale, double degreesOfFreedom);
+
+// The reference's fewest degrees of freedom over its areas: what the thresholds use.
+double fewestDegreesOfFreedom(const ReferenceStatistics& reference);
+
 // The mean of channel c over a rectangle.
 double areaMean(const ChannelImage& image, const PixelRect& rect, int channel);
 

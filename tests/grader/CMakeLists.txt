@@ -76,6 +76,12 @@ add_test(NAME "grader: a fix-(a) submission (two-call lights) earns every point 
 set_tests_properties("grader: a fix-(a) submission (two-call lights) earns every point of A1.2, A1.3 and A1.5"
                      PROPERTIES LABELS "grader" TIMEOUT 1800)
 
+# A rejected case is rendered again and fails only if the second render confirms it: the
+# verdict's steps with stand-in renders (no build, no render).
+add_test(NAME "grader: a rejected case fails only when a second render with fresh seeds confirms it"
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/test_confirmation.py")
+set_tests_properties("grader: a rejected case fails only when a second render with fresh seeds confirms it"
+                     PROPERTIES LABELS "unit;grader")
 # The manifest's views and alsoRuns, and the blame hint they drive: no build, no render.
 add_test(NAME "grader: cases of tasks sharing a file render views of one task, and the hint blames the task that fails alone"
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/test_manifest.py")

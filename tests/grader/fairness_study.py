@@ -36,7 +36,7 @@ sys.path.insert(0, str(HERE.parents[1] / "skeleton" / "grading"))
 from proportion_interval import clopper_pearson, normal_two_sided_tail  # noqa: E402
 from casework import evaluate, manifest as manifest_module, reference_files  # noqa: E402
 import submission_build  # noqa: E402
-from grading_run import _render  # noqa: E402
+from grading_run import _case_steps  # noqa: E402
 
 
 def main():
@@ -66,29 +66,38 @@ def main():
     scratch.chmod(0o711)
     (scratch / "runs").mkdir(mode=0o711)
     start = time.monotonic()
-    build = submission_build.build_submission(toolchain, pathlib.Path(toolchain["referenceDir"]), scratch / "build",
-                                              isolation=arguments.isolation)
     student = submission_build.StudentFiles.read(pathlib.Path(toolchain["skeletonDir"]))
+    build = submission_build.build_submission(toolchain, pathlib.Path(toolchain["referenceDir"]), scratch / "build",
+                                              isolation=arguments.isolation,
+                                              splits=submission_build.function_splits(manifest, student))
 
     def one(job):
+        """One case of one grading, by the grader's own steps (a rejected render is rendered
+        again and judged by the confirmation); returns the first comparison too."""
         seed, case = job
         group = tuple(sorted({f for t in case.tasks for f in student.group_of(t)}, key=student.files.index)) \
             if case.build == "task" else None
-        program, _ = build.program_for(group)
-        name = f"{case.id}-{seed}"
-        run, image, problem = _render(program, case, manifest.case_seed(seed, case), scratch / "runs" / name,
-                                      arguments.isolation, 1)
-        if image is None:
-            return seed, case, None, run.describe() + (problem or "")
-        out = scratch / "compare" / name
-        exr, stats = reference_files.files_of(manifest, case.render)
-        comparison = evaluate.run_compare(toolchain["compareImages"], stats, exr, image, case.render.units,
-                                          manifest.case_alpha(), reference_files.threshold_scale(locks[case.render.id]),
-                                          out)
-        shutil.rmtree(scratch / "runs" / name, ignore_errors=True)
-        image.unlink()
-        shutil.rmtree(out, ignore_errors=True)
-        return seed, case, comparison, None
+        program, _ = build.program_for(group, case.also_runs)
+        folder = scratch / "cases" / f"{case.id}-{seed}"
+        folder.mkdir(parents=True)
+        work = scratch / "work" / f"{case.id}-{seed}"
+        work.mkdir(mode=0o711, parents=True)
+        (work / "runs").mkdir(mode=0o711)
+        runs, comparisons = [], []
+        render, compare = _case_steps(toolchain, manifest, case, locks[case.render.id], program, work,
+                                      arguments.isolation, 1, [], runs)
+
+        def compare_kept(image, out, first):
+            comparisons.append(compare(image, out, first))
+            return comparisons[-1]
+
+        verdict = evaluate.judge_case(case, (manifest.case_seed(seed, case), manifest.confirm_seed(seed, case)),
+                                      folder, render, compare_kept)
+        shutil.rmtree(folder, ignore_errors=True)
+        shutil.rmtree(work, ignore_errors=True)
+        if verdict.kind == "crashed":
+            return seed, case, None, None, f"{verdict.summary} ({runs[-1].stderr.strip()[-300:]})"
+        return seed, case, verdict, comparisons, None
 
     seeds = [arguments.first_seed + i for i in range(arguments.seeds)]
     rows, failures_by_seed = _completed_rows(arguments.out / "fairness.csv", manifest, seeds)
@@ -103,6 +112,10 @@ def main():
             writer.writerows(rows)
         failed = len(failures_by_seed)
         low, high = clopper_pearson(failed, seeds_done)
+        first_failed = len({r["seed"] for r in rows if not r["firstPassed"]})
+        first_low, first_high = clopper_pearson(first_failed, seeds_done)
+        seconds = sum(not r["firstPassed"] for r in rows)
+        confirmed = sum(not r["firstPassed"] and not r["passed"] for r in rows)
         # The pooled counts, summed from the rows (resumed rows included).
         tests = sum(int(r["tests"]) for r in rows)
         exceed = {key: sum(int(r[f"above{key}"]) for r in rows) for key in ("3", "4", "critical")}
@@ -111,13 +124,18 @@ def main():
                  f"(per case {manifest.case_alpha():.3g}); {time.monotonic() - start:.0f} s on {arguments.jobs} jobs",
                  f"- gradings that lost any point: **{failed} of {seeds_done}** "
                  f"(95% interval {low:.4f} to {high:.4f})",
+                 f"- gradings in which some case's first render was rejected (so a second was rendered): "
+                 f"{first_failed} of {seeds_done} (95% interval {first_low:.4f} to {first_high:.4f}); "
+                 f"second renders that confirmed: {confirmed} of {seconds}",
                  f"- pooled block/region/image tests: {tests}; |z| > 3: {exceed['3']} (normal law: "
                  f"{tests * normal_two_sided_tail(3):.1f}), |z| > 4: {exceed['4']} (normal: "
                  f"{tests * normal_two_sided_tail(4):.2f}), beyond the threshold: {exceed['critical']}", "",
-                 "| case | failures | largest abs z | threshold |", "|---|---|---|---|"]
+                 "| case | failures | first render rejected | largest abs z (first) | threshold |",
+                 "|---|---|---|---|---|"]
         for case in manifest.cases:
             mine = [r for r in rows if r["case"] == case.id]
-            lines.append(f"| {case.id} | {sum(not r['passed'] for r in mine)} | {max(r['maxAbsZ'] for r in mine):.2f} | "
+            lines.append(f"| {case.id} | {sum(not r['passed'] for r in mine)} | "
+                         f"{sum(not r['firstPassed'] for r in mine)} | {max(r['maxAbsZ'] for r in mine):.2f} | "
                          f"{mine[0]['criticalZ']:.2f} |")
         if failures_by_seed:
             lines += ["", "Failed gradings: " + "; ".join(f"seed {s}: {', '.join(c)}" for s, c in failures_by_seed.items())]
@@ -125,15 +143,20 @@ def main():
         return lines
 
     with concurrent.futures.ThreadPoolExecutor(arguments.jobs) as pool:
-        for done, (seed, case, comparison, error) in enumerate(pool.map(one, jobs)):
+        for done, (seed, case, verdict, comparisons, error) in enumerate(pool.map(one, jobs)):
             if error:
                 raise SystemExit(f"the reference did not render {case.id} with seed {seed}: {error}")
-            zs = [abs(z) for z in comparison["z"]]
-            failures_by_seed.setdefault(seed, []).append(case.id) if not comparison["passed"] else None
-            rows.append({"seed": seed, "case": case.id, "passed": comparison["passed"], "maxAbsZ": round(max(zs), 3),
-                         "criticalZ": round(comparison["criticalZ"], 3), "tests": len(zs),
+            first = comparisons[0]
+            zs = [abs(z) for z in first["z"]]
+            failures_by_seed.setdefault(seed, []).append(case.id) if not verdict.passed else None
+            second = comparisons[1].get("confirmation", {}) if len(comparisons) > 1 else {}
+            rows.append({"seed": seed, "case": case.id, "passed": verdict.passed, "firstPassed": first["passed"],
+                         "maxAbsZ": round(max(zs), 3), "criticalZ": round(first["criticalZ"], 3), "tests": len(zs),
                          "above3": sum(z > 3 for z in zs), "above4": sum(z > 4 for z in zs),
-                         "abovecritical": sum(z > comparison["criticalZ"] for z in zs)})
+                         "abovecritical": sum(z > first["criticalZ"] for z in zs),
+                         "secondConfirmed": second.get("confirmedCount", ""),
+                         "secondWorstZ": round(max((abs(r["z"]) for r in second.get("rows", [])), default=0), 3)
+                         if second else ""})
             if (done + 1) % len(manifest.cases) == 0:  # a grading complete: the files say so at once
                 write_files(len(done_seeds) + (done + 1) // len(manifest.cases))
                 print(f"{done + 1} of {len(jobs)} renders, {time.monotonic() - start:.0f} s", file=sys.stderr)
@@ -156,8 +179,13 @@ def _completed_rows(csv_file: pathlib.Path, manifest, seeds: list[int]) -> tuple
         mine = [r for r in old if int(r["seed"]) == seed]
         if {r["case"] for r in mine} != case_ids:
             continue
+        if any("firstPassed" not in r and r["passed"] != "True" for r in mine):
+            continue  # failed before failures were confirmed by a second render: graded again
         for r in mine:
             r["passed"] = r["passed"] == "True"
+            r["firstPassed"] = r.get("firstPassed", "True") == "True"  # absent: written before, and passed
+            r.setdefault("secondConfirmed", "")
+            r.setdefault("secondWorstZ", "")
             r["maxAbsZ"], r["criticalZ"] = float(r["maxAbsZ"]), float(r["criticalZ"])
             if not r["passed"]:
                 failures.setdefault(seed, []).append(r["case"])

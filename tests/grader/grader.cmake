@@ -34,6 +34,8 @@ file(GENERATE OUTPUT "${caustic_grading_dir}/toolchain.json" CONTENT "{
   \"generator\": \"${CMAKE_GENERATOR}\",
   \"makeProgram\": \"${CMAKE_MAKE_PROGRAM}\",
   \"cxxCompiler\": \"${CMAKE_CXX_COMPILER}\",
+  \"objcopy\": \"${CMAKE_OBJCOPY}\",
+  \"nm\": \"${CMAKE_NM}\",
   \"buildType\": \"${CMAKE_BUILD_TYPE}\"
 }
 ")

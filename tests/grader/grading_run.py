@@ -83,6 +83,33 @@ def _render(program: pathlib.Path, case, seed: int, work: pathlib.Path, isolatio
     return result, image, problem
 
 
+def _case_steps(toolchain: dict, manifest, case, lock: dict, program: pathlib.Path, scratch: pathlib.Path,
+                isolation: str, threads: int, hide: list, runs: list):
+    """The render and compare steps of evaluate.judge_case for one case: the submission's
+    program in the sandbox, the grader's compare-images outside it. Each RunResult is
+    appended to `runs` (the first render, then the second when one is needed)."""
+    exr, stats = reference_files.files_of(manifest, case.render)
+    scale = reference_files.threshold_scale(lock)
+
+    def render(seed: int, folder: pathlib.Path):
+        work = scratch / "runs" / (case.id if not runs else f"{case.id}-confirmation")
+        run, image, problem = _render(program, case, seed, work, isolation, threads, hide)
+        runs.append(run)
+        (folder / "trace.log").write_text(run.stdout + run.stderr)
+        if not run.ok or image is None:
+            what = run.describe() if not run.ok else f"exited normally but {problem}"
+            return None, evaluate.failed_run("crashed", f"your program {what}", [])
+        shutil.move(str(image), folder / "render.exr")
+        return folder / "render.exr", None
+
+    def compare(image: pathlib.Path, folder: pathlib.Path, first: pathlib.Path | None) -> dict:
+        return evaluate.run_compare(toolchain["compareImages"], stats, exr, image, case.render.units,
+                                    manifest.case_alpha(), scale, folder,
+                                    confirm=(first, manifest.confirm_alpha) if first else None)
+
+    return render, compare
+
+
 def _case_output(verdict, note: str | None, run) -> str:
     lines = [verdict.summary] + verdict.details
     if note:
@@ -95,9 +122,9 @@ def _case_output(verdict, note: str | None, run) -> str:
 def _blame_hints(manifest, cases_done: dict, results: Results, student):
     """Adds to failed cases what the other cases tell about where the bug is."""
     by_name = {test["name"]: test for test in results.tests}
-    failed_tasks = {task for case, kind in cases_done.values() if kind != "passed" and case.build == "task"
+    failed_tasks = {task for case, kind, _ in cases_done.values() if kind != "passed" and case.build == "task"
                     for task in case.tasks}
-    for case, kind in cases_done.values():
+    for case, kind, split in cases_done.values():
         test = by_name.get(case.title)
         if test is None or kind == "passed":
             continue
@@ -108,10 +135,10 @@ def _blame_hints(manifest, cases_done: dict, results: Results, student):
                     "look at how your files work together.")
         else:
             # A case whose render also runs another task's code of the same file (A1.5's path
-            # tracing calls A1.3's directLighting) fails with that task's bug too, while that
-            # task's own case runs its code alone (measured: before A1.3's case rendered
-            # --view direct, a roulette bug failed it in 10 of 10 seeds).
-            suspects = sorted(t for t in case.also_runs if t in failed_tasks)
+            # tracing calls A1.3's directLighting) fails with that task's bug too, unless its
+            # program took those functions from the reference (`split`, a FunctionSplit): only
+            # where that link failed does this hint apply.
+            suspects = sorted(t for t in case.also_runs if t in failed_tasks) if not split else []
             if not suspects:
                 continue
             names = ", ".join(suspects)
@@ -161,7 +188,8 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
                         "; nothing could be graded.", "visible", {"kind": "not built"})
         else:
             build = submission_build.build_submission(toolchain, submission, scratch / "build",
-                                                      isolation=arguments.isolation, hide=hide)
+                                                      isolation=arguments.isolation, hide=hide,
+                                                      splits=submission_build.function_splits(manifest, student))
             results.extra["isolation"] = build.isolation
             ok, text = _build_output(build)
             if not build.taken:
@@ -181,36 +209,29 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
             extra = {"seed": str(case_seed), "render": case.render.id, "tasks": list(case.tasks)}
             group = tuple(sorted({f for t in case.tasks for f in student.group_of(t)},
                                  key=student.files.index)) if case.build == "task" else None
-            program, note = build.program_for(group) if build else (None, None)
-            run = None
+            program, note = build.program_for(group, case.also_runs) if build else (None, None)
+            runs = []
             if program is None:
                 reason = "the submission folder is missing" if build is None else \
                     "your files do not compile (see the Build test)"
                 verdict = evaluate.failed_run("not built", f"not graded: {reason}", [])
             else:
-                run, image, problem = _render(program, case, case_seed, scratch / "runs" / case.id,
-                                              arguments.isolation, threads, hide)
-                (case_dir / "trace.log").write_text(run.stdout + run.stderr)
-                if not run.ok or image is None:
-                    what = run.describe() if not run.ok else f"exited normally but {problem}"
-                    verdict = evaluate.failed_run("crashed", f"your program {what}", [])
-                else:
-                    shutil.move(str(image), case_dir / "render.exr")
-                    exr, stats = reference_files.files_of(manifest, case.render)
-                    comparison = evaluate.run_compare(toolchain["compareImages"], stats, exr, case_dir / "render.exr",
-                                                      case.render.units, manifest.case_alpha(),
-                                                      reference_files.threshold_scale(locks[case.render.id]), case_dir)
-                    expected_spp = case.render.spp * case.render.passes
-                    verdict = evaluate.judge(comparison, case.tasks, expected_spp)
+                render, compare = _case_steps(toolchain, manifest, case, locks[case.render.id], program, scratch,
+                                              arguments.isolation, threads, hide, runs)
+                verdict = evaluate.judge_case(case, (case_seed, manifest.confirm_seed(seed, case)), case_dir,
+                                              render, compare)
             extra.update(kind=verdict.kind, seconds=round(time.monotonic() - case_start, 2),
                          statistics=verdict.statistics)
-            if run is not None:
-                extra["run"] = {"wall": round(run.wall_seconds, 2), "cpu": round(run.cpu_seconds, 2),
-                                "limits": run.limits_hit, "isolation": run.isolation}
+            for key, run in zip(("run", "confirmationRun"), runs):
+                extra[key] = {"wall": round(run.wall_seconds, 2), "cpu": round(run.cpu_seconds, 2),
+                              "limits": run.limits_hit, "isolation": run.isolation}
+            run = runs[-1] if runs else None
             case_dirs[case.title] = case_dir
             results.add(case.title, case.points if verdict.passed else 0.0, case.points, verdict.passed,
                         _case_output(verdict, note, run), case.visibility, extra)
-            cases_done[case.id] = (case, verdict.kind)
+            split = build is not None and program is not None and program == build.split_program(group,
+                                                                                                  case.also_runs)
+            cases_done[case.id] = (case, verdict.kind, split)
             save()
         _blame_hints(manifest, cases_done, results, student)
         save()

@@ -14,6 +14,13 @@ The build runs in phases, each in the sandbox, each seeing only what it needs:
   2. "mixed": the submission's .cpp files again, now beside the reference's lights.h;
   3. "lights": the reference's .cpp files compiled against the submission's lights.h, and
      every link. No phase that compiles submission source can read the reference's sources.
+A task whose file holds another task's functions too (A1.5's path tracing in material.cpp
+calls A1.3's directLighting) gets a program split below the file (FunctionSplit): the
+submission's object of that file, compiled again with -fPIC (so GCC keeps every call to an
+interposable global function instead of inlining it) with the other task's functions made
+weak, linked with the reference's object of the file in which every global symbol but those
+functions is weak. The linker then takes those functions from the reference and all the
+rest from the submission, so an A1.3 bug costs A1.3's points, not A1.5's as well.
 Where the A1.2 program cannot be built (a submission that kept the original two-call Light
 interface, so the reference's material.cpp does not compile against its lights.h), the
 reference's two-call variant of material.cpp is tried, and then the submission's own files;
@@ -34,6 +41,7 @@ import hashlib
 import pathlib
 import re
 import shutil
+import subprocess
 import time
 
 from sandbox import Limits, Mount, Sandbox
@@ -108,6 +116,75 @@ def includes_lights(source: pathlib.Path, seen: frozenset = frozenset()) -> bool
     return False
 
 
+@dataclasses.dataclass(frozen=True)
+class FunctionSplit:
+    """A program of one file's group in which some tasks' functions come from the reference."""
+    file: str  # the one .cpp file of the group, e.g. "material.cpp"
+    tasks: tuple[str, ...]  # whose functions come from the reference, e.g. ("A1.3",)
+    functions: tuple[str, ...]  # their qualified names, e.g. ("caustic::Material::directLighting",)
+
+    @property
+    def key(self) -> str:
+        return f"{self.file}@reference-{'+'.join(self.tasks)}"
+
+
+def function_splits(manifest, student: "StudentFiles") -> list[FunctionSplit]:
+    """The splits the manifest's per-task cases ask for: a case whose render also runs
+    another task of its own file (alsoRuns) takes that task's functions (taskFunctions) from
+    the reference."""
+    splits = set()
+    for case in manifest.cases:
+        if case.build != "task" or not case.also_runs:
+            continue
+        group = {f for t in case.tasks for f in student.group_of(t)}
+        tasks = tuple(sorted(t for t in case.also_runs if t in manifest.task_functions
+                             and set(student.group_of(t)) == group))
+        if len(group) == 1 and tasks and next(iter(group)).endswith(".cpp"):
+            splits.add(FunctionSplit(next(iter(group)), tasks,
+                                     tuple(n for t in tasks for n in manifest.task_functions[t])))
+    return sorted(splits, key=lambda split: split.key)
+
+
+def _global_symbols(obj: pathlib.Path, nm: str) -> list[tuple[str, str]]:
+    """(mangled, demangled) for each global symbol the object defines."""
+    listed = subprocess.run([nm, "--defined-only", "--extern-only", "--format=posix", str(obj)],
+                            capture_output=True, text=True, check=True).stdout.split("\n")
+    mangled = [line.split()[0] for line in listed if line.strip()]
+    filt = pathlib.Path(nm).with_name("c++filt")  # binutils' demangler, beside its nm
+    demangled = subprocess.run([str(filt) if filt.is_file() else "c++filt"], input="\n".join(mangled),
+                               capture_output=True, text=True, check=True).stdout.split("\n")
+    return list(zip(mangled, demangled))
+
+
+def _matches(demangled: str, function: str) -> bool:
+    """Whether a demangled symbol is the function (any overload: the name up to its '(')."""
+    return demangled.split("(", 1)[0] == function
+
+
+def prepare_split(split: FunctionSplit, reference_object: pathlib.Path, objcopy: str, nm: str,
+                  destination: pathlib.Path) -> tuple[pathlib.Path, list[str]]:
+    """The reference's object reduced to the split's functions (every other global symbol
+    made weak, so the submission's definitions win), and the mangled names of those
+    functions (to be made weak in the submission's object). Run by the grader on its own
+    trusted object, before any submission code is built."""
+    try:
+        symbols = _global_symbols(reference_object, nm)
+    except (OSError, subprocess.CalledProcessError) as error:
+        raise RuntimeError(f"the grader could not list the symbols of {reference_object} with {nm} ({error}): "
+                           f"install binutils (the README's first command) and configure again") from error
+    keep = [m for m, d in symbols if any(_matches(d, f) for f in split.functions)]
+    if len(keep) < len(split.functions):
+        raise RuntimeError(f"the reference's {split.file} does not define {', '.join(split.functions)} "
+                           f"(the manifest's taskFunctions): a grader bug")
+    destination.parent.mkdir(parents=True, exist_ok=True)
+    done = subprocess.run([objcopy] + [f"--weaken-symbol={m}" for m, _ in symbols if m not in keep] +
+                          [str(reference_object), str(destination)], capture_output=True, text=True)
+    if done.returncode != 0:
+        raise RuntimeError(f"{objcopy} could not reduce {reference_object} to {', '.join(split.functions)}: "
+                           f"{done.stderr.strip()[:300]}")
+    return destination, keep
+
+
 @dataclasses.dataclass
 class BuildResult:
     programs: dict  # build key -> trace program ("own", or the group's files joined by '+')
@@ -122,8 +199,11 @@ class BuildResult:
     test_programs: dict = dataclasses.field(default_factory=dict)  # program name -> unit-test program
     test_failed: dict = dataclasses.field(default_factory=dict)  # program name -> why no test program
 
-    def program_for(self, group: tuple[str, ...] | None) -> tuple[pathlib.Path | None, str | None]:
+    def program_for(self, group: tuple[str, ...] | None, reference_tasks: tuple[str, ...] = ()) \
+            -> tuple[pathlib.Path | None, str | None]:
         """The program for a group (None: the submission's own), and a note when it is a fallback.
+        `reference_tasks`: tasks of the group's file whose functions should come from the
+        reference (a FunctionSplit); without such a program, the group's own.
 
         A submission whose own files do not build gets no program at all: a course grades
         programs that compile, so every case then scores 0 with the compiler's reason."""
@@ -131,6 +211,12 @@ class BuildResult:
             return None, None
         if group is None:
             return self.programs.get("own"), None
+        if self.split_program(group, reference_tasks):
+            return self.split_program(group, reference_tasks), None
+        split_key = _split_key(group, reference_tasks)
+        if split_key in self.failed:
+            program, note = self.program_for(group)
+            return program, self.failed[split_key] + (f"; {note}" if note else "")
         key = group_key(group)
         if key in self.programs:
             return self.programs[key], None
@@ -138,6 +224,11 @@ class BuildResult:
             return self.programs["own"], f"built with all your own files: {self.failed.get(key, 'the mixed build failed')}"
         return None, None
 
+
+    def split_program(self, group: tuple[str, ...] | None, reference_tasks: tuple[str, ...]) -> pathlib.Path | None:
+        """The FunctionSplit program of a one-file group with those tasks' functions from the
+        reference, when it was built."""
+        return self.programs.get(_split_key(group, reference_tasks))
 
     def test_program_for(self, group: tuple[str, ...]) -> tuple[pathlib.Path | None, str | None]:
         """The unit-test program that goes with the group's trace program (the same objects),
@@ -154,6 +245,12 @@ class BuildResult:
 
 def group_key(group: tuple[str, ...]) -> str:
     return "+".join(group)
+
+
+def _split_key(group: tuple[str, ...] | None, reference_tasks: tuple[str, ...]) -> str | None:
+    if not group or len(group) != 1 or not reference_tasks:
+        return None
+    return FunctionSplit(group[0], tuple(sorted(reference_tasks)), ()).key
 
 
 def _target(name: str) -> str:
@@ -185,7 +282,8 @@ def collect_submission(submission: pathlib.Path, student: StudentFiles, destinat
     return taken, missing, ignored
 
 
-def _cmake_project(toolchain: dict, student: StudentFiles, src: pathlib.Path, submission_id: str):
+def _cmake_project(toolchain: dict, student: StudentFiles, src: pathlib.Path, submission_id: str,
+                   splits: dict = None):
     """The submission's CMake project: object libraries per phase, programs per group."""
     skeleton = pathlib.Path(toolchain["skeletonDir"])
     framework = skeleton / "framework"
@@ -252,6 +350,24 @@ def _cmake_project(toolchain: dict, student: StudentFiles, src: pathlib.Path, su
             objects += [f'"{by_name[f]}"' for f in cpps if f not in group]
             objects += [f'"{by_name[c]}"' for c in callers] + ["$<TARGET_OBJECTS:mixed_trace_main>"]
             lines.append(f"graded_program({name} {' '.join(objects)})")
+    # The split programs (FunctionSplit): the submission's file compiled again with -fPIC and
+    # its split functions weakened, linked with the reduced reference object (prepare_split).
+    for split, (reference_object, symbols) in (splits or {}).items():
+        name, weakened = _target(split.key), src / "split" / f"{_target(split.key)}-yours.o"
+        lines += [
+            f'graded_objects(pic_{name} "{mixed}" "{mixed / split.file}")',
+            # -fPIC: every call to a global function goes through its symbol, which the link
+            # resolves; -fPIE (Debian's default) would let GCC inline directLighting into shade.
+            f"target_compile_options(pic_{name} PRIVATE -fPIC -fsemantic-interposition)",
+            f'add_custom_command(OUTPUT "{weakened}" COMMAND "${{CMAKE_OBJCOPY}}" '
+            + " ".join(f"--weaken-symbol={m}" for m in symbols)
+            + f' "$<TARGET_OBJECTS:pic_{name}>" "{weakened}" DEPENDS pic_{name} "$<TARGET_OBJECTS:pic_{name}>" '
+            "VERBATIM)",
+        ]
+        objects = [f'"{weakened}"', f'"{reference_object}"']
+        objects += [f'"{by_name[f]}"' for f in cpps if f != split.file]
+        objects += [f'"{by_name[c]}"' for c in callers] + ["$<TARGET_OBJECTS:mixed_trace_main>"]
+        lines.append(f"graded_program(trace-{name} {' '.join(objects)})")
     tests_plan = _unit_test_programs(toolchain, student, groups, lines, src, cpps, callers, by_name)
     return "\n".join(lines) + "\n", groups, tests_plan
 
@@ -327,9 +443,10 @@ def _trim(output: str, limit: int = 60) -> str:
 
 
 def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib.Path,
-                     isolation: str = "auto", hide: list = ()) -> BuildResult:
+                     isolation: str = "auto", hide: list = (), splits: list = ()) -> BuildResult:
     """`hide`: private_paths(), out of the compiler's reach (an #include of the reference's
-    sources by absolute path would otherwise compile them in) in every mode."""
+    sources by absolute path would otherwise compile them in) in every mode. `splits`: the
+    FunctionSplit programs to build too (function_splits(manifest, student))."""
     start = time.monotonic()
     skeleton = pathlib.Path(toolchain["skeletonDir"])
     reference = pathlib.Path(toolchain["referenceDir"])
@@ -342,7 +459,12 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
     for f in student.files:
         digest.update(f.encode() + b"\0" + (src / "own" / f).read_bytes())
     submission_id = digest.hexdigest()[:16]
-    project_text, groups, tests_plan = _cmake_project(toolchain, student, src, submission_id)
+    prebuilt_by_name = {pathlib.Path(p).name.removesuffix(".o"): pathlib.Path(p)
+                        for p in pathlib.Path(toolchain["referenceObjects"]).read_text().split()}
+    prepared = {split: prepare_split(split, prebuilt_by_name[split.file], toolchain.get("objcopy") or "objcopy",
+                                     toolchain.get("nm") or "nm", src / "split" / f"{_target(split.key)}-reference.o")
+                for split in splits}
+    project_text, groups, tests_plan = _cmake_project(toolchain, student, src, submission_id, prepared)
     project, build = scratch / "project", scratch / "build"
     project.mkdir()
     build.mkdir()
@@ -401,6 +523,8 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
         shutil.copyfile(reference / LIGHTS_HEADER, src / "mixed" / LIGHTS_HEADER)
         mixed_targets = [f"trace-{_target(group_key(g))}" for g in groups if LIGHTS_HEADER not in g]
         mixed = step(ninja + mixed_targets, "building your files beside the reference's")
+        split_steps = {split: step(ninja + [f"trace-{_target(split.key)}"], f"building {split.file} with the "
+                                   f"reference's {' and '.join(split.tasks)} functions") for split in prepared}
         build_tests([t.replace("trace-", "tests-", 1) for t in mixed_targets if (build / t).is_file()],
                     "building the unit tests beside the reference's files")
         # A group that does not build beside the reference's files is graded with all the
@@ -444,6 +568,17 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
             failed[key] = (f"your {', '.join(group)} did not build beside the reference's other files "
                            f"(so this task is graded with all your own files): {message[:400]}")
             notes.append(f"{', '.join(group)}: {failed[key]}")
+    for split, result in split_steps.items():
+        target = build / f"trace-{_target(split.key)}"
+        if target.is_file():
+            programs[split.key] = target
+            notes.append(f"{' and '.join(split.tasks)}'s functions ({', '.join(split.functions)}) come from the "
+                         f"reference in the cases of the other tasks of {split.file}, so that a bug in them costs "
+                         f"{' and '.join(split.tasks)}'s points only.")
+        elif "own" not in failed:
+            failed[split.key] = (f"your {split.file} did not link with the reference's "
+                                 f"{', '.join(split.functions)} ({_trim(result.stdout + result.stderr)[:300]}), so this "
+                                 f"case runs your own {' and '.join(split.tasks)} code too")
     test_programs, test_failed = {}, {}
     for program in tests_plan:
         if (build / program).is_file():

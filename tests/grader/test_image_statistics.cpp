@@ -69,6 +69,61 @@ TEST_CASE("grader statistics: z is the difference over the reference's noise at 
     CHECK(forged.tests[0].z == comparison.tests[0].z);
 }
 
+TEST_CASE("grader statistics: a failure is confirmed only by the same test, in the same direction, on a second render")
+{
+    CHECK(oneSidedCriticalValue(0.001, 1, 1e9) == Approx(3.090232).epsilon(1e-6));
+    CHECK(oneSidedCriticalValue(0.05, 1, 10) == Approx(1.812461).epsilon(1e-6));
+    // Reference mean 1, block unit variance 1/64 (as above); a render of 100 units.
+    const ComparisonLayout layout{16, 8, 8, {}};  // two blocks, the whole image
+    const ReferenceStatistics reference = referenceStatistics(layout, {flatImage(16, 8, 1.0f, 1e-4f)}, 10000);
+    ComparisonSettings settings;
+    settings.submissionUnits = 100;
+    ChannelImage first = flatImage(16, 8, 1.0f, 0.0f);
+    for (int y = 0; y < 8; ++y) first.channels["G"][std::size_t(y) * 16 + 3] = 2.0f;  // block (0, 0) G: 12.5% bright
+    const Comparison firstComparison = compareWithReference(reference, first, settings);
+    REQUIRE(firstComparison.rejectedCount == 2);  // block (0, 0) G, and the whole image's G
+    std::vector<AreaTest> rejected;
+    for (const AreaTest& test : firstComparison.tests)
+        if (test.rejected) rejected.push_back(test);
+    const double dof = fewestDegreesOfFreedom(reference);
+    // Two tests to confirm at 0.001: one-sided Sidak over 2.
+    const double expectedZ = oneSidedCriticalValue(0.001, 2, dof);
+    SECTION("a correct second render confirms nothing")
+    {
+        const Confirmation none = confirmRejections(
+            rejected, compareWithReference(reference, flatImage(16, 8, 1.0f, 0.0f), settings), 0.001, 1.0, dof);
+        CHECK_FALSE(none.confirmed());
+        CHECK(none.tests.size() == 2);
+        CHECK(none.criticalZ == Approx(expectedZ));
+    }
+    SECTION("the same bug again is confirmed, and only where the first failed")
+    {
+        const Confirmation again =
+            confirmRejections(rejected, compareWithReference(reference, first, settings), 0.001, 1.0, dof);
+        CHECK(again.confirmedCount == 2);
+        CHECK(again.firstZ[0] == firstComparison.tests[again.tests[0].area * 3 + 1].z);
+    }
+    SECTION("a shift the other way, or in another block, confirms nothing")
+    {
+        ChannelImage dark = flatImage(16, 8, 1.0f, 0.0f), elsewhere = flatImage(16, 8, 1.0f, 0.0f);
+        for (int y = 0; y < 8; ++y) {
+            dark.channels["G"][std::size_t(y) * 16 + 3] = 0.0f;
+            elsewhere.channels["G"][std::size_t(y) * 16 + 12] = 2.0f;  // block (1, 0)
+        }
+        CHECK_FALSE(
+            confirmRejections(rejected, compareWithReference(reference, dark, settings), 0.001, 1.0, dof).confirmed());
+        const Confirmation moved =
+            confirmRejections(rejected, compareWithReference(reference, elsewhere, settings), 0.001, 1.0, dof);
+        CHECK(moved.confirmedCount == 1);  // the whole image, still too bright in G; block (0, 0) is not
+        CHECK(moved.tests[0].rejected == false);
+    }
+    SECTION("the calibration scale applies to the second threshold too")
+    {
+        const Confirmation scaled = confirmRejections(rejected, firstComparison, 0.001, 1.5, dof);
+        CHECK(scaled.criticalZ == Approx(1.5 * expectedZ));
+    }
+}
+
 TEST_CASE("grader statistics: a noiseless area must match exactly, and NaN, size and negatives are refused")
 {
     const ComparisonLayout layout{4, 4, 4, {}};

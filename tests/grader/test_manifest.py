@@ -81,8 +81,9 @@ class ViewTests(unittest.TestCase):
 
 
 class BlameHintTests(unittest.TestCase):
-    def hints(self, failed: set[str]) -> dict[str, str]:
-        """The hint each case's output gets when the cases in `failed` are the ones that failed."""
+    def hints(self, failed: set[str], split: bool = False) -> dict[str, str]:
+        """The hint each case's output gets when the cases in `failed` are the ones that failed;
+        `split`: whether the alsoRuns cases' programs took those tasks' functions from the reference."""
         manifest = manifest_module.load(ASSIGNMENT, include_hidden=False)
         student = submission_build.StudentFiles.read(ROOT / "skeleton")
         with tempfile.TemporaryDirectory() as scratch:
@@ -91,7 +92,7 @@ class BlameHintTests(unittest.TestCase):
             for case in manifest.cases:
                 kind = "wrong" if case.id in failed else "passed"
                 results.add(case.title, 0, case.points, kind == "passed", "verdict", case.visibility, {})
-                done[case.id] = (case, kind)
+                done[case.id] = (case, kind, split and bool(case.also_runs))
             grading_run._blame_hints(manifest, done, results, student)
             return {case.id: test["output"].partition("Hint: ")[2]
                     for case, test in zip(manifest.cases, results.tests)}
@@ -101,6 +102,12 @@ class BlameHintTests(unittest.TestCase):
         self.assertIn("fix A1.3 first", hints["A1.5-diffuse-box"])
         self.assertIn("material.cpp", hints["A1.5-diffuse-box"])
         self.assertEqual(hints["A1.3-direct-light"], "")
+
+    def test_no_hint_blames_a1_3_where_a1_5_s_program_had_the_reference_s_a1_3_functions(self):
+        # Then A1.5's failure is A1.5's own (the split link is the usual case; the hint is
+        # for the fallback where the link failed).
+        hints = self.hints({"A1.3-direct-light", "A1.5-diffuse-box"}, split=True)
+        self.assertEqual(hints["A1.5-diffuse-box"], "")
 
     def test_an_a1_5_bug_alone_gets_no_hint_pointing_elsewhere(self):
         hints = self.hints({"A1.5-diffuse-box", "A1.5-glass-caustic"})

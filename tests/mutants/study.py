@@ -54,7 +54,8 @@ import references  # noqa: E402
 import submission_build  # noqa: E402
 
 RETRIES, RETRY_SECONDS = 3, 30
-RUN_FIELDS = ["mutant", "seed", "case", "tasks", "build", "kind", "passed", "score", "max_score"]
+RUN_FIELDS = ["mutant", "seed", "case", "tasks", "build", "kind", "passed", "score", "max_score",
+              "firstRejected", "secondConfirmed", "firstWorstZ"]
 
 
 # ---- statistics ---------------------------------------------------------------------------
@@ -116,7 +117,9 @@ def grade_seeds(toolchain, manifest, name: str, folder: pathlib.Path, seeds: lis
     scratch.mkdir(parents=True, exist_ok=True)
     scratch.chmod(0o711)  # as grading_run's scratch: the sandbox user may enter, not list
     start = time.monotonic()
-    build = submission_build.build_submission(toolchain, folder, scratch / "build")
+    student = submission_build.StudentFiles.read(pathlib.Path(toolchain["skeletonDir"]))
+    build = submission_build.build_submission(toolchain, folder, scratch / "build",
+                                              splits=submission_build.function_splits(manifest, student))
     log(f"{name}: built in {time.monotonic() - start:.0f} s"
         + (f"; failed: {sorted(build.failed)}" if build.failed else ""))
     by_id = {c.id: c for c in manifest.cases}
@@ -140,10 +143,18 @@ def grade_seeds(toolchain, manifest, name: str, folder: pathlib.Path, seeds: lis
             case = by_title.get(test["name"])
             if case is None:  # the build's own line
                 continue
+            statistics = test["extra_data"].get("statistics") or {}
+            confirmation = statistics.get("confirmation") or {}
+            worst = statistics.get("worst") or []
             rows.append({"mutant": name, "seed": seed, "case": case.id, "tasks": " ".join(case.tasks),
                          "build": case.build, "kind": test["extra_data"].get("kind"),
                          "passed": int(test["status"] == "passed"), "score": test["score"],
-                         "max_score": test["max_score"]})
+                         "max_score": test["max_score"],
+                         # The first render rejected (so a second was made), and how many of its
+                         # rejected tests the second confirmed: the power the confirmation costs.
+                         "firstRejected": int(bool(confirmation)), "secondConfirmed":
+                         confirmation.get("confirmedCount", ""),
+                         "firstWorstZ": round(abs(worst[0]["z"]), 2) if worst else ""})
         shutil.rmtree(out, ignore_errors=True)
         save(rows[first:])
         log(f"{name}: seed {seed}: lost {sum(r['max_score'] - r['score'] for r in rows if r['seed'] == seed):g} "
@@ -192,6 +203,10 @@ def summarize(rows: list[dict], student: dict, expected: dict) -> list[dict]:
             "same_file_tasks_failed": " ".join(f"{t}:{failed_tasks[t]}" for t in same_file),
             "other_tasks_failed": " ".join(f"{t}:{failed_tasks[t]}" for t in other),
             "end_to_end_failed": end_to_end,
+            # Case renders the first render rejected, and how many of them the second render
+            # confirmed (a first rejection left unconfirmed is a case the mutant did not fail).
+            "first_rejected": sum(int(r.get("firstRejected") or 0) for r in mine),
+            "confirmed": sum(int(r.get("firstRejected") or 0) and not int(r["passed"]) for r in mine),
             "kinds": " ".join(f"{k}:{v}" for k, v in sorted(kinds.items())),
         })
     return summary
@@ -203,14 +218,15 @@ def write_tables(summary: list[dict], out: pathlib.Path):
         writer.writeheader()
         writer.writerows(summary)
     lines = ["| mutant | expect | seeds | detected | rate (95% CI) | expected task failed | blame right | "
-             "right up to its file | same file failed | other tasks failed | end-to-end failed |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "right up to its file | same file failed | other tasks failed | end-to-end failed | "
+             "first renders rejected: confirmed |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for s in summary:
         lines.append(f"| {s['mutant']} | {s['expect']} | {s['seeds']} | {s['detected']} | {s['detection_rate']:.2f} "
                      f"({s['ci95_low']:.2f}-{s['ci95_high']:.2f}) | {s['expected_task_failed']} | {s['blame_right']} | "
                      f"{s['blame_right_file']} | "
                      f"{s['same_file_tasks_failed'] or '-'} | {s['other_tasks_failed'] or '-'} | "
-                     f"{s['end_to_end_failed']} |")
+                     f"{s['end_to_end_failed']} | {s['confirmed']} of {s['first_rejected']} |")
     (out / "study.md").write_text("\n".join(lines) + "\n")
 
 

@@ -3,20 +3,24 @@
 
     python3 test_mutants.py --build BUILD [--work DIR]
 
-One grading run (one build, one seed) of a submission that carries three mutants at once,
-each in its own student file: light-no-cosine (lights.cpp, A1.2), fresnel-f0-not-squared
-(optics.cpp, A1.4) and photon-power-missing-pi (photon_emission.cpp, A2.1). A per-task
-case is built from its task's files of the submission and the reference's others, so each
-of the three cases renders exactly the program it would render for that mutant alone: the
-three bugs cost one build, not three, and the run shows the isolation at the same time.
-A1.3's case is the control: material.cpp is the reference's, and the case renders the same
-scene as A1.2's, so it must keep its points although lights.cpp is wrong.
+One grading run (one build, one seed) of a submission that carries four mutants at once,
+each in its own student file: light-no-cosine (lights.cpp, A1.2), direct-no-inv-pi
+(material.cpp, A1.3), fresnel-f0-not-squared (optics.cpp, A1.4) and photon-power-missing-pi
+(photon_emission.cpp, A2.1). A per-task case is built from its task's files of the
+submission and the reference's others, so each of the four cases renders exactly the
+program it would render for that mutant alone: the bugs cost one build, not four, and the
+run shows the isolation at the same time.
+A1.5's case is the control, below the file: its material.cpp holds the A1.3 bug, and A1.5's
+path tracing calls directLighting at every diffuse point; its program takes A1.3's
+functions from the reference (submission_build.FunctionSplit), so it must keep its points,
+and its image must be the reference's own image bit for bit (trace-reference, same seed):
+no call to the submission's directLighting was inlined past the split.
 
 False failures: the control fails a correct program with probability at most the case's
-share of the family-wise rate (0.1% / the number of cases, about 6e-5); the three mutants
-are gross (each moves a named region of its scene by 10% to 70%, rejected in 40 to 190 of
-about 200 tests at seed 7) and the seed is fixed, so the test is deterministic given the
-build. The full study (label `mutants`, target `mutant-study`) measures every mutant with
+share of the family-wise rate (0.1% / the number of cases, about 6e-5); the four mutants
+are gross (each moves a named region of its scene by 10% to 210%, rejected in 40 to 190 of
+about 200 tests at seed 7, and confirmed by the second render each rejected case gets) and
+the seed is fixed, so the test is deterministic given the build. The full study (label `mutants`, target `mutant-study`) measures every mutant with
 many seeds.
 """
 import argparse
@@ -34,16 +38,16 @@ sys.path.insert(0, str(ROOT / "skeleton" / "grading"))
 import make_mutant_folders as mutants  # noqa: E402
 from casework import manifest as manifest_module  # noqa: E402
 
-MUTANTS = {"light-no-cosine": "A1.2-soft-shadow", "fresnel-f0-not-squared": "A1.4-glass-caustic",
-           "photon-power-missing-pi": "A2.1-diffuse-box"}
-CONTROL = "A1.3-direct-light"
+MUTANTS = {"light-no-cosine": "A1.2-soft-shadow", "direct-no-inv-pi": "A1.3-direct-light",
+           "fresnel-f0-not-squared": "A1.4-glass-caustic", "photon-power-missing-pi": "A2.1-diffuse-box"}
+CONTROL = "A1.5-diffuse-box"
 SEED = 7
 BUILD = WORK = None
 
 
 def combined_submission(destination: pathlib.Path) -> pathlib.Path:
-    """The reference's student files with the three mutants' edits, one per file."""
-    folder = mutants.materialize("reference", destination).rename(destination / "three-mutants")
+    """The reference's student files with the four mutants' edits, one per file."""
+    folder = mutants.materialize("reference", destination).rename(destination / "four-mutants")
     for name in MUTANTS:
         mutant = mutants.Mutant.read(name)
         path = folder / mutant.file
@@ -81,10 +85,25 @@ class MutantGradingTests(unittest.TestCase):
                 test = self.case(case_id)
                 self.assertEqual(test["score"], 0, f"{name}: {test['output'][:400]}")
                 self.assertEqual(test["extra_data"]["kind"], "wrong", f"{name}: {test['output'][:400]}")
+                # A rejected first render is rendered again; a bug is confirmed by the second.
+                confirmation = test["extra_data"]["statistics"].get("confirmation", {})
+                self.assertTrue(confirmation.get("confirmed"), f"{name}: {confirmation}")
+                self.assertIn("Confirmed by a second render", test["output"])
 
-    def test_a_task_in_an_untouched_file_keeps_its_points(self):
+    def test_a_task_sharing_a_file_with_a_bug_keeps_its_points_and_renders_the_reference_s_image(self):
         test = self.case(CONTROL)
         self.assertEqual(test["status"], "passed", test["output"][:800])
+        manifest = manifest_module.load(ROOT / "assignments" / "monte-carlo")
+        case = next(c for c in manifest.cases if c.id == CONTROL)
+        toolchain = json.loads((BUILD / "grading" / "toolchain.json").read_text())
+        theirs = self.out / "cases" / CONTROL / "render.exr"
+        ours = theirs.with_name("trace-reference.exr")
+        subprocess.run([toolchain["traceReference"], str(case.render.scene), "-o", str(ours)] +
+                       case.render.trace_arguments(manifest.case_seed(SEED, case)), check=True,
+                       capture_output=True)
+        same = subprocess.run([str(BUILD / "tests" / "compare_exr_pixels"), str(theirs), str(ours)],
+                              capture_output=True, text=True)
+        self.assertEqual(same.returncode, 0, same.stdout + same.stderr)
 
 
 def main() -> int:

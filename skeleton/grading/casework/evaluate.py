@@ -43,11 +43,15 @@ def not_implemented_tasks(header: dict) -> list[str]:
 
 
 def run_compare(compare_images: str, stats: pathlib.Path, reference_exr: pathlib.Path, image: pathlib.Path,
-                units: int, alpha: float, scale: float, out: pathlib.Path) -> dict:
-    """The grader's own comparison (never the submission's process)."""
+                units: int, alpha: float, scale: float, out: pathlib.Path, *,
+                confirm: tuple[pathlib.Path, float] | None = None) -> dict:
+    """The grader's own comparison (never the submission's process). `confirm`: (the first
+    render's comparison.json, confirmAlpha) when `image` is a case's second render."""
     argv = [compare_images, "test", "--reference", str(stats), "--units", str(units), "--image", str(image),
             "--out", str(out), "--alpha", repr(alpha), "--threshold-scale", repr(scale),
             "--reference-image", str(reference_exr)]
+    if confirm:
+        argv += ["--confirm", str(confirm[0]), "--confirm-alpha", repr(confirm[1])]
     result = subprocess.run(argv, capture_output=True, text=True, timeout=300)
     if result.returncode != 0:
         raise RuntimeError(f"compare-images failed (exit {result.returncode}): {result.stderr.strip()}")
@@ -109,3 +113,57 @@ def judge(comparison: dict, tasks: tuple, expected_spp: float) -> Verdict:
 
 def failed_run(kind: str, summary: str, details: list) -> Verdict:
     return Verdict(False, kind, summary, details, {})
+
+
+def confirm(first: Verdict, second: dict, seed: int) -> Verdict:
+    """The verdict once a rejected case's second render (`second`: its comparison.json, made
+    with --confirm) is in. The case fails only if some test the first render rejected is
+    rejected again, one-sided in the same direction: a correct render's rare bright paths do
+    not come back with new seeds, a bug's error does (image_statistics.h, Confirmation)."""
+    statistics = dict(first.statistics)
+    section = second.get("confirmation")
+    if second.get("imageProblems") or section is None:
+        problems = second.get("imageProblems") or ["it could not be compared"]
+        statistics["confirmation"] = {"seed": str(seed), "refused": problems}
+        return Verdict(False, first.kind, first.summary, first.details +
+                       [f"A second render (seed {seed}) to confirm this was refused too: {problems[0]}"], statistics)
+    statistics["confirmation"] = {"seed": str(seed), **{k: section[k] for k in (
+        "confirmed", "tests", "confirmedCount", "criticalZ", "confirmAlpha")}, "rows": section["rows"][:10]}
+    again = [row for row in section["rows"] if row["rejected"]]
+    if again:
+        lines = [f"Confirmed by a second render with fresh seeds ({seed}): {len(again)} of the {section['tests']} "
+                 f"rejected tests are rejected again, in the same direction (one-sided z beyond "
+                 f"{section['criticalZ']:.2f}), so this is not chance."]
+        lines += ["Again: " + _row_text(row) for row in sorted(again, key=lambda r: -abs(r["z"]))[:3]]
+        return Verdict(False, first.kind, first.summary, first.details + lines, statistics)
+    worst = max(section["rows"], key=lambda r: abs(r["firstZ"]))
+    summary = (f"passed on a second render: the first rejected {section['tests']} test"
+               f"{'s' if section['tests'] != 1 else ''} (worst: {worst['area']} {worst['channel']}, z = "
+               f"{worst['firstZ']:+.1f}); a second render with fresh seeds ({seed}) confirmed none (one-sided "
+               f"z beyond {section['criticalZ']:.2f} in the same direction), so the first was chance")
+    details = ["A correct render now and then lands far out in one block (a rare bright path drawn, or one "
+               "usually there not drawn); a bug shows in every render. The first render's tests:"] + first.details[:4]
+    details.append(f"The second render at {worst['area']} {worst['channel']}: z = {worst['z']:+.1f}.")
+    return Verdict(True, "passed", summary, details, statistics)
+
+
+def judge_case(case, seeds: tuple[int, int], case_dir: pathlib.Path, render, compare) -> Verdict:
+    """A case's whole verdict, for the grader and a student's self-check alike.
+
+    render(seed, folder) -> (image, None) or (None, Verdict of the failed run);
+    compare(image, folder, first_comparison_or_None) -> comparison.json's dict.
+    The first render goes in case_dir; a rejected one is rendered again (seeds[1]) in
+    case_dir/confirmation and judged by `confirm`."""
+    image, failure = render(seeds[0], case_dir)
+    if failure is not None:
+        return failure
+    verdict = judge(compare(image, case_dir, None), case.tasks, case.render.spp * case.render.passes)
+    if verdict.kind != "wrong":
+        return verdict
+    folder = case_dir / "confirmation"
+    folder.mkdir(exist_ok=True)
+    image, failure = render(seeds[1], folder)
+    if failure is not None:
+        verdict.details.append(f"A second render to confirm this (seed {seeds[1]}) did not finish: {failure.summary}")
+        return verdict
+    return confirm(verdict, compare(image, folder, case_dir / "comparison.json"), seeds[1])

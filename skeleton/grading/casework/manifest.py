@@ -100,6 +100,12 @@ class Manifest:
     renders: dict
     cases: tuple
     hidden_dir: pathlib.Path | None  # the included file's folder, when it was found
+    # A case whose first render fails is rendered again with fresh seeds, and fails only if
+    # the second render confirms the first's rejections at this level (evaluate.judge_case).
+    confirm_alpha: float = 0.001
+    # Task id -> the functions of it (qualified C++ names) that a case of another task of the
+    # same file takes from the reference (its "alsoRuns"), so that one bug costs one task.
+    task_functions: dict = dataclasses.field(default_factory=dict)
 
     @property
     def directory(self) -> pathlib.Path:
@@ -116,8 +122,16 @@ class Manifest:
 
     def case_seed(self, grading_seed: int, case: TestCase) -> int:
         """A case's own seed, so that the cases are independent of one another."""
-        digest = hashlib.sha256(f"{grading_seed}:{case.id}".encode()).digest()
-        return int.from_bytes(digest[:8], "little") % (REFERENCE_SEED_BASE - 1) + 1
+        return _seed_of(f"{grading_seed}:{case.id}")
+
+    def confirm_seed(self, grading_seed: int, case: TestCase) -> int:
+        """The seed of a case's second render, independent of its first."""
+        return _seed_of(f"{grading_seed}:{case.id}:confirm")
+
+
+def _seed_of(text: str) -> int:
+    digest = hashlib.sha256(text.encode()).digest()
+    return int.from_bytes(digest[:8], "little") % (REFERENCE_SEED_BASE - 1) + 1
 
 
 def _require(condition: bool, file: pathlib.Path, message: str):
@@ -215,6 +229,15 @@ def load(assignment_dir: pathlib.Path, *, include_hidden: bool = True) -> Manife
     _require(cases, file, "lists no test cases")
     alpha = data.get("familyAlpha", 0.001)
     _require(0 < alpha < 1, file, "familyAlpha must be in (0, 1)")
+    confirm_alpha = data.get("confirmAlpha", 0.001)
+    _require(isinstance(confirm_alpha, (int, float)) and 0 < confirm_alpha < 1, file, "confirmAlpha must be in (0, 1)")
+    functions = data.get("taskFunctions", {})
+    _require(isinstance(functions, dict), file, "taskFunctions maps a task id to a list of qualified function names")
+    functions = {task: names for task, names in functions.items() if task != "comment"}
+    _require( all(isinstance(v, list) and v and all(isinstance(n, str) for n in v)
+                                                 for v in functions.values()), file,
+             "taskFunctions maps a task id to a non-empty list of qualified function names")
     return Manifest(file, data.get("assignment", file.parent.name), alpha, int(references.get("path", {}).get("spp", 16384)),
                     int(references.get("photon", {}).get("passes", 128)), int(references.get("calibrationRenders", 16)),
-                    renders, tuple(cases), hidden_dir)
+                    renders, tuple(cases), hidden_dir, float(confirm_alpha),
+                    {task: tuple(names) for task, names in functions.items()})

@@ -13,6 +13,9 @@ import pathlib
 PICTURES = (("submission.png", "your image"), ("reference.png", "reference"),
             ("difference.png", "relative difference (red: yours brighter, blue: darker; full colour at 50%)"),
             ("blocks.png", "block tests (colour: z up to the threshold; yellow frame: rejected)"))
+# A rejected case's second render (evaluate.judge_case), in the case folder's confirmation/.
+SECOND_PICTURES = (("submission.png", "second render, fresh seeds"),
+                   ("blocks.png", "second render's block tests (the verdict reads only the first's rejected tests)"))
 
 STYLE = """
 body { font-family: system-ui, sans-serif; margin: 2em auto; max-width: 72em; color: #222; }
@@ -54,8 +57,10 @@ def write_report(path: pathlib.Path, title: str, results: dict, case_dirs: dict)
         figures = []
         folder = case_dirs.get(test["name"])
         if folder:
-            for file, caption in PICTURES:
-                source = _embedded(pathlib.Path(folder) / file)
+            pictures = [(pathlib.Path(folder) / file, caption) for file, caption in PICTURES]
+            pictures += [(pathlib.Path(folder) / "confirmation" / file, caption) for file, caption in SECOND_PICTURES]
+            for file, caption in pictures:
+                source = _embedded(file)
                 if source:
                     figures.append(f"<figure><img src='{source}' alt='{e(caption)}'>"
                                    f"<figcaption>{e(caption)}</figcaption></figure>")
@@ -73,7 +78,8 @@ def write_report(path: pathlib.Path, title: str, results: dict, case_dirs: dict)
             f"<p class='muted'>Each image test compares your render with the reference, block by block and region "
             f"by region, against the noise the reference itself shows at this sample count; the threshold keeps "
             f"the chance that a correct solution fails anywhere in the assignment below the stated family-wise "
-            f"rate.</p>{CHECK_SCRIPT}</body></html>")
+            f"rate. A rejected case is rendered again with fresh seeds and fails only if that second render "
+            f"rejects again, in the same direction, a test the first rejected.</p>{CHECK_SCRIPT}</body></html>")
     temporary = path.with_name(path.name + ".partial")
     temporary.write_text(page)
     temporary.replace(path)
