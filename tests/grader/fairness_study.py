@@ -176,7 +176,8 @@ def _completed_rows(csv_file: pathlib.Path, manifest, seeds: list[int]) -> tuple
     case_ids = {c.id for c in manifest.cases}
     rows, failures = [], {}
     for seed in seeds:
-        mine = [r for r in old if int(r["seed"]) == seed]
+        # A study of fewer cases (--cases) keeps those cases' rows of a wider one.
+        mine = [r for r in old if int(r["seed"]) == seed and r["case"] in case_ids]
         if {r["case"] for r in mine} != case_ids:
             continue
         if any("firstPassed" not in r and r["passed"] != "True" for r in mine):

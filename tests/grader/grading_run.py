@@ -240,7 +240,11 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
             progress.update(len(cases) + index + 1, case.id)
             case_start = time.monotonic()
             tests = tests_by_task[case.task]
-            program, why = build.test_program_for(student.group_of(case.task)) if build else \
+            # The tasks whose functions this task's image cases take from the reference (A1.5:
+            # A1.3's directLighting) come from the reference in its unit tests too.
+            reference_tasks = tuple(sorted({t for c in manifest.cases if c.build == "task" and case.task in c.tasks
+                                            for t in c.also_runs}))
+            program, why = build.test_program_for(student.group_of(case.task), reference_tasks) if build else \
                 (None, "the submission folder is missing")
             if program is None:
                 entry = unit_tests.failed_task(case, len(tests), why)

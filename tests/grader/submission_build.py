@@ -230,16 +230,19 @@ class BuildResult:
         reference, when it was built."""
         return self.programs.get(_split_key(group, reference_tasks))
 
-    def test_program_for(self, group: tuple[str, ...]) -> tuple[pathlib.Path | None, str | None]:
-        """The unit-test program that goes with the group's trace program (the same objects),
-        or None and why not."""
-        program, _ = self.program_for(group)
+    def test_program_for(self, group: tuple[str, ...], reference_tasks: tuple[str, ...] = ()) \
+            -> tuple[pathlib.Path | None, str | None]:
+        """The unit-test program that goes with the group's trace program (the same objects;
+        with `reference_tasks`, the split program's), or None and why not."""
+        program, _ = self.program_for(group, reference_tasks)
         if program is None:
             return None, "your files do not compile (see the Build test)"
         name = program.name.replace("trace-own", "tests-own-" + _target(group_key(group)), 1) \
             if program.name == "trace-own" else program.name.replace("trace-", "tests-", 1)
         if name in self.test_programs:
             return self.test_programs[name], None
+        if reference_tasks and program == self.split_program(group, reference_tasks):
+            return self.test_program_for(group)  # the split's tests did not link: the group's own
         return None, self.test_failed.get(name, "the unit tests did not build with your files")
 
 
@@ -352,6 +355,7 @@ def _cmake_project(toolchain: dict, student: StudentFiles, src: pathlib.Path, su
             lines.append(f"graded_program({name} {' '.join(objects)})")
     # The split programs (FunctionSplit): the submission's file compiled again with -fPIC and
     # its split functions weakened, linked with the reduced reference object (prepare_split).
+    split_objects = {}  # split target name -> its objects without trace_main (for its unit tests)
     for split, (reference_object, symbols) in (splits or {}).items():
         name, weakened = _target(split.key), src / "split" / f"{_target(split.key)}-yours.o"
         lines += [
@@ -366,14 +370,15 @@ def _cmake_project(toolchain: dict, student: StudentFiles, src: pathlib.Path, su
         ]
         objects = [f'"{weakened}"', f'"{reference_object}"']
         objects += [f'"{by_name[f]}"' for f in cpps if f != split.file]
-        objects += [f'"{by_name[c]}"' for c in callers] + ["$<TARGET_OBJECTS:mixed_trace_main>"]
-        lines.append(f"graded_program(trace-{name} {' '.join(objects)})")
-    tests_plan = _unit_test_programs(toolchain, student, groups, lines, src, cpps, callers, by_name)
+        objects += [f'"{by_name[c]}"' for c in callers]
+        split_objects[name] = (split, objects)
+        lines.append(f"graded_program(trace-{name} {' '.join(objects + ['$<TARGET_OBJECTS:mixed_trace_main>'])})")
+    tests_plan = _unit_test_programs(toolchain, student, groups, lines, src, cpps, callers, by_name, split_objects)
     return "\n".join(lines) + "\n", groups, tests_plan
 
 
 def _unit_test_programs(toolchain: dict, student: StudentFiles, groups: list, lines: list, src: pathlib.Path,
-                        cpps: list, callers: list, by_name: dict) -> dict:
+                        cpps: list, callers: list, by_name: dict, split_objects: dict = None) -> dict:
     """Adds the unit-test programs to the project (lines); returns {program: the owntests_*
     objects it needs}. A group's test program has the objects of its trace program (without
     trace_main) and the test files holding its tasks' test cases; where its objects were
@@ -428,6 +433,13 @@ def _unit_test_programs(toolchain: dict, student: StudentFiles, groups: list, li
             objects = [f"$<TARGET_OBJECTS:mixed_{_target(f)}>" for f in group]
             objects += [f'"{by_name[f]}"' for f in cpps if f not in group] + [f'"{by_name[c]}"' for c in callers]
             add(f"tests-{key}", objects, sources, False)
+    # A split's unit tests (those of its file's other tasks: A1.5's, with A1.3's functions
+    # from the reference), from the very objects of its trace program.
+    for name, (split, objects) in (split_objects or {}).items():
+        tasks = [t for t in student.all_tasks() if student.group_of(t) == (split.file,) and t not in split.tasks]
+        sources = sorted({test.source for t in tasks for test in by_task.get(t, [])})
+        if sources:
+            add(f"tests-{name}", objects, sources, False)
     return plan
 
 
@@ -525,6 +537,9 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
         mixed = step(ninja + mixed_targets, "building your files beside the reference's")
         split_steps = {split: step(ninja + [f"trace-{_target(split.key)}"], f"building {split.file} with the "
                                    f"reference's {' and '.join(split.tasks)} functions") for split in prepared}
+        build_tests([f"tests-{_target(split.key)}" for split in prepared
+                     if (build / f"trace-{_target(split.key)}").is_file()],
+                    "linking the unit tests of the split programs")
         build_tests([t.replace("trace-", "tests-", 1) for t in mixed_targets if (build / t).is_file()],
                     "building the unit tests beside the reference's files")
         # A group that does not build beside the reference's files is graded with all the

@@ -14,7 +14,9 @@ A1.5's case is the control, below the file: its material.cpp holds the A1.3 bug,
 path tracing calls directLighting at every diffuse point; its program takes A1.3's
 functions from the reference (submission_build.FunctionSplit), so it must keep its points,
 and its image must be the reference's own image bit for bit (trace-reference, same seed):
-no call to the submission's directLighting was inlined past the split.
+no call to the submission's directLighting was inlined past the split. The unit tests of
+the same file split the same way: A1.3's fail, A1.5's (a furnace under a point light, which
+runs directLighting) pass.
 
 False failures: the control fails a correct program with probability at most the case's
 share of the family-wise rate (0.1% / the number of cases, about 6e-5); the four mutants
@@ -41,6 +43,10 @@ from casework import manifest as manifest_module  # noqa: E402
 MUTANTS = {"light-no-cosine": "A1.2-soft-shadow", "direct-no-inv-pi": "A1.3-direct-light",
            "fresnel-f0-not-squared": "A1.4-glass-caustic", "photon-power-missing-pi": "A2.1-diffuse-box"}
 CONTROL = "A1.5-diffuse-box"
+# The unit tests of material.cpp's two tasks: A1.3's fail with its bug; A1.5's, whose
+# furnace test runs directLighting under a point light, are linked like A1.5's image cases
+# (A1.3's functions from the reference) and pass.
+UNIT_CASES = {"A1.3-unit-tests": False, "A1.5-unit-tests": True}
 SEED = 7
 BUILD = WORK = None
 
@@ -63,7 +69,7 @@ class MutantGradingTests(unittest.TestCase):
         cls.out = work / "graded"
         command = [str(BUILD / "bin" / "grade"), "--assignment", str(ROOT / "assignments" / "monte-carlo"),
                    "--submission", str(submission), "--out", str(cls.out), "--seed", str(SEED), "--quiet",
-                   "--cases", *MUTANTS.values(), CONTROL]
+                   "--cases", *MUTANTS.values(), CONTROL, *UNIT_CASES]
         cls.run_result = subprocess.run(command, capture_output=True, text=True)
         if cls.run_result.returncode == 3 and "regenerate" in cls.run_result.stderr:
             raise unittest.SkipTest("a reference is stale or missing: " + cls.run_result.stderr.strip())
@@ -73,8 +79,13 @@ class MutantGradingTests(unittest.TestCase):
         self.assertEqual(self.run_result.returncode, 0, self.run_result.stderr)
 
     def case(self, case_id: str) -> dict:
-        title = next(c.title for c in manifest_module.load(ROOT / "assignments" / "monte-carlo").cases
-                     if c.id == case_id)
+        title = next((c.title for c in manifest_module.load(ROOT / "assignments" / "monte-carlo").cases
+                      if c.id == case_id), None)
+        if title is None:  # a unit-test case: "A1.5 unit tests (in-process): N of M passed"
+            task = case_id.removesuffix("-unit-tests")
+            matching = [t for t in self.results["tests"] if t["name"].startswith(f"{task} unit tests")]
+            self.assertEqual(len(matching), 1, f"one graded case of {case_id}")
+            return matching[0]
         matching = [t for t in self.results["tests"] if t["name"] == title]
         self.assertEqual(len(matching), 1, f"one graded case of {case_id}")
         return matching[0]
@@ -89,6 +100,12 @@ class MutantGradingTests(unittest.TestCase):
                 confirmation = test["extra_data"]["statistics"].get("confirmation", {})
                 self.assertTrue(confirmation.get("confirmed"), f"{name}: {confirmation}")
                 self.assertIn("Confirmed by a second render", test["output"])
+
+    def test_the_unit_tests_of_a_shared_file_blame_the_task_with_the_bug(self):
+        for case_id, passes in UNIT_CASES.items():
+            with self.subTest(case=case_id):
+                test = self.case(case_id)
+                self.assertEqual(test["score"] == test["max_score"], passes, test["output"][:800])
 
     def test_a_task_sharing_a_file_with_a_bug_keeps_its_points_and_renders_the_reference_s_image(self):
         test = self.case(CONTROL)
