@@ -85,7 +85,7 @@ def main(argv=None) -> int:
         case_seed = manifest.case_seed(seed, case)
         exr, stats = files_of(manifest, case.render)
 
-        def render(render_seed: int, folder: pathlib.Path, case=case):
+        def render(render_seed: int, folder: pathlib.Path):
             image = folder / "render.exr"
             try:
                 run = subprocess.run([str(trace), str(case.render.scene), "-o", str(image)] +
@@ -99,8 +99,7 @@ def main(argv=None) -> int:
                                                  [run.stderr.strip()[-1500:]])
             return image, None
 
-        def compare_image(image: pathlib.Path, folder: pathlib.Path, first, case=case, exr=exr, stats=stats,
-                          entry=entry):
+        def compare_image(image: pathlib.Path, folder: pathlib.Path, first):
             return evaluate.run_compare(str(compare), stats, exr, image, case.render.units, manifest.case_alpha(),
                                         threshold_scale(entry), folder,
                                         confirm=(first, manifest.confirm_alpha) if first else None)

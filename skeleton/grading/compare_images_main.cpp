@@ -130,8 +130,10 @@ int test(int argc, char** argv)
             confirmRejections(rejectedTestsFromJson(referenceStats, readJsonFile(confirmPath)), comparison,
                               confirmAlpha, settings.thresholdScale, fewestDegreesOfFreedom(referenceStats));
         verdict.as_object()["confirmation"] = confirmationToJson(referenceStats, confirmation);
-        std::printf("confirmation: %d of %zu tests the first render rejected rejected again at one-sided z > %.2f\n",
-                    confirmation.confirmedCount, confirmation.tests.size(), confirmation.criticalZ);
+        std::printf(
+            "confirmation: %d of the %zu tests the first render rejected are rejected again (one-sided, "
+            "beyond %.2f)\n",
+            confirmation.confirmedCount, confirmation.tests.size(), confirmation.criticalZ);
     }
     writePreviewPng(out / "submission.png", submission);
     writeBlockMapPng(out / "blocks.png", referenceStats, comparison);

@@ -125,7 +125,7 @@ class FunctionSplit:
 
     @property
     def key(self) -> str:
-        return f"{self.file}@reference-{'+'.join(self.tasks)}"
+        return _split_key((self.file,), self.tasks)
 
 
 def function_splits(manifest, student: "StudentFiles") -> list[FunctionSplit]:
@@ -211,8 +211,9 @@ class BuildResult:
             return None, None
         if group is None:
             return self.programs.get("own"), None
-        if self.split_program(group, reference_tasks):
-            return self.split_program(group, reference_tasks), None
+        split = self.split_program(group, reference_tasks)
+        if split:
+            return split, None
         split_key = _split_key(group, reference_tasks)
         if split_key in self.failed:
             program, note = self.program_for(group)
@@ -251,9 +252,16 @@ def group_key(group: tuple[str, ...]) -> str:
 
 
 def _split_key(group: tuple[str, ...] | None, reference_tasks: tuple[str, ...]) -> str | None:
+    """The build key of a one-file group's FunctionSplit program (None: no such program)."""
     if not group or len(group) != 1 or not reference_tasks:
         return None
-    return FunctionSplit(group[0], tuple(sorted(reference_tasks)), ()).key
+    return f"{group[0]}@reference-{'+'.join(sorted(reference_tasks))}"
+
+
+def _prebuilt_objects(toolchain: dict) -> dict[str, pathlib.Path]:
+    """The grader's prebuilt reference objects by source name ("sampling.cpp" -> its object)."""
+    paths = map(pathlib.Path, pathlib.Path(toolchain["referenceObjects"]).read_text().split())
+    return {p.name.removesuffix(".o"): p for p in paths}
 
 
 def _target(name: str) -> str:
@@ -290,8 +298,7 @@ def _cmake_project(toolchain: dict, student: StudentFiles, src: pathlib.Path, su
     """The submission's CMake project: object libraries per phase, programs per group."""
     skeleton = pathlib.Path(toolchain["skeletonDir"])
     framework = skeleton / "framework"
-    prebuilt = [pathlib.Path(p) for p in pathlib.Path(toolchain["referenceObjects"]).read_text().split()]
-    by_name = {p.name.removesuffix(".o"): p for p in prebuilt}  # "sampling.cpp" -> its object
+    by_name = _prebuilt_objects(toolchain)
     cpps = [f for f in student.files if f.endswith(".cpp")]
     # The framework files compiled per solution (they include student headers): whatever the
     # reference's object library holds besides the student files (skeleton/cmake/caustic_solution.cmake).
@@ -471,9 +478,8 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
     for f in student.files:
         digest.update(f.encode() + b"\0" + (src / "own" / f).read_bytes())
     submission_id = digest.hexdigest()[:16]
-    prebuilt_by_name = {pathlib.Path(p).name.removesuffix(".o"): pathlib.Path(p)
-                        for p in pathlib.Path(toolchain["referenceObjects"]).read_text().split()}
-    prepared = {split: prepare_split(split, prebuilt_by_name[split.file], toolchain.get("objcopy") or "objcopy",
+    prebuilt = _prebuilt_objects(toolchain)
+    prepared = {split: prepare_split(split, prebuilt[split.file], toolchain.get("objcopy") or "objcopy",
                                      toolchain.get("nm") or "nm", src / "split" / f"{_target(split.key)}-reference.o")
                 for split in splits}
     project_text, groups, tests_plan = _cmake_project(toolchain, student, src, submission_id, prepared)
@@ -482,10 +488,9 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
     build.mkdir()
     (project / "CMakeLists.txt").write_text(project_text)
 
-    prebuilt = [pathlib.Path(p) for p in pathlib.Path(toolchain["referenceObjects"]).read_text().split()]
     core_dir = pathlib.Path(toolchain["coreTargets"]).parent
     mounts = [Mount(skeleton / "framework"), Mount(skeleton / "cmake"), Mount(skeleton / "student-files.txt"),
-              Mount(core_dir), Mount(pathlib.Path(toolchain["coreLibrary"]))] + [Mount(p) for p in prebuilt]
+              Mount(core_dir), Mount(pathlib.Path(toolchain["coreLibrary"]))] + [Mount(p) for p in prebuilt.values()]
     if "testObjects" in toolchain:  # the unit tests' sources (students have them too) and prebuilt objects
         mounts += [Mount(pathlib.Path(toolchain["testDir"]))] + [
             Mount(pathlib.Path(p)) for p in pathlib.Path(toolchain["testObjects"]).read_text().split()]

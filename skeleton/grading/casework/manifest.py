@@ -234,9 +234,8 @@ def load(assignment_dir: pathlib.Path, *, include_hidden: bool = True) -> Manife
     functions = data.get("taskFunctions", {})
     _require(isinstance(functions, dict), file, "taskFunctions maps a task id to a list of qualified function names")
     functions = {task: names for task, names in functions.items() if task != "comment"}
-    _require( all(isinstance(v, list) and v and all(isinstance(n, str) for n in v)
-                                                 for v in functions.values()), file,
-             "taskFunctions maps a task id to a non-empty list of qualified function names")
+    _require(all(isinstance(v, list) and v and all(isinstance(n, str) for n in v) for v in functions.values()),
+             file, "taskFunctions maps a task id to a non-empty list of qualified function names")
     return Manifest(file, data.get("assignment", file.parent.name), alpha, int(references.get("path", {}).get("spp", 16384)),
                     int(references.get("photon", {}).get("passes", 128)), int(references.get("calibrationRenders", 16)),
                     renders, tuple(cases), hidden_dir, float(confirm_alpha),
