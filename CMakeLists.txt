@@ -1,6 +1,6 @@
 # caustic: the framework and skeleton (skeleton/), the reference solution (reference/),
 # the tests and autograder (tests/).
-cmake_minimum_required(VERSION 3.22)
+cmake_minimum_required(VERSION 3.22...3.31)
 project(caustic VERSION 0.1 LANGUAGES CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

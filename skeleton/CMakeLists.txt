@@ -1,6 +1,6 @@
 # The skeleton: the framework (built once, as caustic_core) and the student's `trace`.
 # It builds on its own (cmake -S skeleton -B build) or as part of the whole repository.
-cmake_minimum_required(VERSION 3.22)
+cmake_minimum_required(VERSION 3.22...3.31)
 if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
   project(caustic-skeleton LANGUAGES CXX)
   if(NOT CMAKE_BUILD_TYPE)

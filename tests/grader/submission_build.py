@@ -162,7 +162,7 @@ def _cmake_project(toolchain: dict, student: StudentFiles, src: pathlib.Path, su
     # reference's object library holds besides the student files (skeleton/cmake/caustic_solution.cmake).
     callers = [name for name in by_name if name not in cpps]
     lines = [
-        "cmake_minimum_required(VERSION 3.22)",
+        "cmake_minimum_required(VERSION 3.22...3.31)",
         "project(caustic-graded LANGUAGES CXX)",
         f'include("{skeleton}/cmake/caustic_dependencies.cmake")',
         f'include("{toolchain["coreTargets"]}")',

@@ -166,7 +166,7 @@ TEST_CASE("stability small-light-glass: path tracing's caustic comes as fireflie
     // caustic pixels are dark (below 5% of the caustic map's mean: expected 90%, asserted
     // > 50%; over 20 seeds 88% - 96%). The caustic map has no dark caustic pixel (over 20
     // seeds: none), and path tracing's brightest was 8 - 34 x the caustic map's mean.
-    const StabilityCase& c = stabilityCase("small-light-glass");
+    const StabilityCase c = stabilityCase("small-light-glass");
     const auto scene = loadStabilityScene(c.name);
     const auto pixels = regionPixels(*scene, c.regions, kSize).at("caustic");
     REQUIRE(pixels.size() >= 10);
@@ -200,7 +200,7 @@ TEST_CASE("stability glass-point-light: path tracing renders exactly black, phot
     // (every pixel exactly 0, deterministically). Photon mapping carries all of it in the
     // caustic map; the floor's true radiance is (kd / pi) I h / d^3 (the ball does not bend
     // light from its centre; scene file), averaged here over each pixel on an 8 x 8 grid.
-    const StabilityCase& c = stabilityCase("glass-point-light");
+    const StabilityCase c = stabilityCase("glass-point-light");
     for (const char* label : {"path-16spp", "path-no-nee-16spp"}) {
         const SeedRuns runs = runSeeds(c.name, setting(label), 1, 7);
         INFO(label << ": largest pixel " << runs.metrics[0].maxPixel);
@@ -265,7 +265,7 @@ TEST_CASE("stability light-near-wall: light sampling's 1/d^2 makes fireflies bel
     // was 0.025). On the rest of the wall light sampling is the less noisy by far: seed-to-
     // seed spread ratio < 1 (over 20 seeds 0.03 - 0.59, the largest from indirect light
     // through the band).
-    const StabilityCase& c = stabilityCase("light-near-wall");
+    const StabilityCase c = stabilityCase("light-near-wall");
     const auto scene = loadStabilityScene(c.name);
     const auto pixels = regionPixels(*scene, c.regions, kSize);
     const SeedRuns nee = runSeeds(c.name, setting("path-64spp"), 8, 9);
