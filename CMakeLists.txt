@@ -2,6 +2,7 @@
 # the tests and autograder (tests/).
 cmake_minimum_required(VERSION 3.22...3.31)
 project(caustic VERSION 0.1 LANGUAGES CXX)
+set(CMAKE_CXX_SCAN_FOR_MODULES OFF)  # as skeleton/cmake/caustic_dependencies.cmake says why
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

@@ -52,6 +52,10 @@ macro(caustic_find_catch2 mode)
   endif()
 endmacro()
 
+# C++20 turns on CMake's module scanning (3.28 and newer: policy CMP0155) for every source;
+# no source here is a module, and the scan is one more compiler run per file.
+set(CMAKE_CXX_SCAN_FOR_MODULES OFF)
+
 if(NOT TARGET caustic_warnings)
   add_library(caustic_warnings INTERFACE)
   target_compile_options(caustic_warnings INTERFACE -Wall -Wextra -Wpedantic)
