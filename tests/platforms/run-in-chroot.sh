@@ -94,6 +94,16 @@ if compgen -G "/usr/local/share/ca-certificates/*.crt" >/dev/null; then
     echo "run-in-chroot.sh: this machine's local certificate authorities added to the chroot's"
 fi
 
+# A chroot shares this machine's process table, which a machine of its own does not: the
+# grader's user mode kills its sandbox users' processes by uid, and its first sandbox user is
+# the first free system uid (999), on the host too. So the chroot's system accounts, made
+# from here on (the grader's sandbox users included), take uids and gids of 40000-40999,
+# which no account of the host has: its kills stay in it, as on a machine of its own.
+for key in UID GID; do
+    sed -i -E "/^SYS_${key}_(MIN|MAX)\b/d" "$dir/etc/login.defs"
+    printf 'SYS_%s_MIN 40000\nSYS_%s_MAX 40999\n' "$key" "$key" >> "$dir/etc/login.defs"
+done
+
 # The checkout's HEAD (what is committed), cloned where a user's would be: in root's home, 0700.
 head="$(git -C "$repo" rev-parse HEAD)"
 rm -rf --one-file-system "$dir/root/caustic"
