@@ -122,3 +122,16 @@ add_test(NAME "grader: Catch2 2 and 3 XML reports give the same verdicts and mes
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/test_catch2_reports.py")
 set_tests_properties("grader: Catch2 2 and 3 XML reports give the same verdicts and messages"
                      PROPERTIES LABELS "unit;grader")
+# The sealed build (submission_build.py): the project compiles no reference source, the layout
+# comparison pairs what fits (both unit), and live builds: an .incbin of the reference's objects
+# finds none, a lights.h that moves a member is graded with its own files and told why.
+foreach(suite ProjectTests PairingTests LiveTests)
+  set(name "grader: the reference is linked, never compiled with or in view of a submission (${suite})")
+  add_test(NAME "${name}"
+    COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/test_sealed_build.py"
+            --build "${CMAKE_BINARY_DIR}" --work "${CMAKE_CURRENT_BINARY_DIR}/sealed" ${suite})
+  set_tests_properties("${name}" PROPERTIES LABELS "grader" TIMEOUT 1200)
+endforeach()
+set_tests_properties("grader: the reference is linked, never compiled with or in view of a submission (ProjectTests)"
+                     "grader: the reference is linked, never compiled with or in view of a submission (PairingTests)"
+                     PROPERTIES LABELS "unit;grader" TIMEOUT 60)

@@ -46,9 +46,15 @@ def _one(arguments, folder: pathlib.Path, seed: int, out: pathlib.Path) -> dict:
         document = json.loads((out / "results.json").read_text())
     except (OSError, json.JSONDecodeError):
         document = None
+    last_words = (result.stderr or result.stdout).strip().splitlines()[-1:] or ""
+    if document is not None and not document["extra_data"].get("complete", True):
+        # Interrupted (or the grader died): what it graded is no grade. Never a row that reads as one.
+        row.update(score="", max="", incomplete=True,
+                   notes=f"NOT COMPLETE, grade it again: {document['extra_data'].get('interrupted') or last_words}")
+        return row
     if document is None or result.returncode not in (0, 1):
         row.update(score=0, max="", notes=f"the grader failed on this submission (exit {result.returncode}): "
-                   f"{(result.stderr or result.stdout).strip().splitlines()[-1:] or ''}")
+                   f"{last_words}")
         return row
     row.update(score=document["score"], max=document["extra_data"]["max_score"])
     per_task: dict = {}
@@ -95,6 +101,9 @@ def grade_batch(toolchain: dict, manifest, arguments, seed: int) -> int:
         for row in sorted(rows, key=lambda r: r["name"]):
             print(f"{row['name']:<32} {row['score']!s:>6} / {row['max']!s:<6} {row['seconds']:>7} s  {row['notes']}")
         print(f"summary: {arguments.out / 'summary.csv'}")
+    if any(r.get("incomplete") for r in rows):
+        print("grade: some gradings were interrupted (summary.csv: NOT COMPLETE); grade those again", file=sys.stderr)
+        return 3
     if arguments.require_full_score and any(r["score"] != r["max"] for r in rows):
         return 1
     return 0

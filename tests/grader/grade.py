@@ -6,8 +6,11 @@
     grade --assignment A --regenerate-references [--only RENDER ...]
 
 Exit status 0 when grading completed, whatever the score; 2 for a usage error; 3 when the
-grader itself cannot run (bad manifest, stale reference, missing build): one line says why.
-With --require-full-score, 1 when a submission lost points.
+grader itself cannot run (bad manifest, stale reference, missing build) or was interrupted
+(a step killed from outside twice: results.json then says the grading is not complete): one
+line says why. With --batch, 3 when any submission's grading was interrupted (its row in
+summary.csv says so; the others are graded). With --require-full-score, 1 when a submission
+lost points.
 """
 from __future__ import annotations
 
@@ -23,6 +26,7 @@ sys.path.insert(0, str(HERE.parents[1] / "skeleton" / "grading"))
 
 from casework import manifest as manifest_module, reference_files  # noqa: E402
 import references  # noqa: E402
+from sandbox import GraderInterrupted  # noqa: E402
 
 EXIT_GRADER_CANNOT_RUN = 3
 
@@ -108,6 +112,10 @@ def main(argv=None) -> int:
         return 0
     except (GraderError, manifest_module.ManifestError, reference_files.StaleReference) as error:
         print(f"grade: {error}", file=sys.stderr)
+        return EXIT_GRADER_CANNOT_RUN
+    except GraderInterrupted as error:
+        print(f"grade: the grader was interrupted: {error}. results.json says the grading is not complete; "
+              "grade this submission again.", file=sys.stderr)
         return EXIT_GRADER_CANNOT_RUN
 
 

@@ -6,6 +6,33 @@ export(TARGETS caustic_core caustic_warnings NAMESPACE caustic_prebuilt::
        FILE "${caustic_grading_dir}/caustic-core-targets.cmake")
 file(GENERATE OUTPUT "${caustic_grading_dir}/reference-objects.txt"
      CONTENT "$<JOIN:$<TARGET_OBJECTS:reference-objects>,\n>\n")
+# The reference's direct lighting written for the two-call interface (fix (a) of A1.2), for
+# the A1.2 program of a submission that kept that interface: compiled against the
+# reference's lights.h like every other reference object (a copy, so that its #include
+# "lights.h" does not find the alternative's own header beside it).
+configure_file("${PROJECT_SOURCE_DIR}/tests/alternatives/two-call-lights/direct_lighting.cpp"
+               "${caustic_grading_dir}/two-call/direct_lighting.cpp" COPYONLY)
+add_library(reference-two-call-objects OBJECT "${caustic_grading_dir}/two-call/direct_lighting.cpp")
+target_include_directories(reference-two-call-objects PRIVATE "${PROJECT_SOURCE_DIR}/reference")
+target_link_libraries(reference-two-call-objects PRIVATE caustic_core caustic_warnings)
+file(GENERATE OUTPUT "${caustic_grading_dir}/reference-two-call-objects.txt"
+     CONTENT "$<JOIN:$<TARGET_OBJECTS:reference-two-call-objects>,\n>\n")
+# How the reference's lights.h and the skeleton's lay out the lights (lights_abi_probe.cpp):
+# what a submission's header is compared with before its objects are linked with these.
+foreach(side IN ITEMS reference skeleton)
+  add_executable(lights-abi-probe-${side} "${CMAKE_CURRENT_LIST_DIR}/lights_abi_probe.cpp")
+  target_link_libraries(lights-abi-probe-${side} PRIVATE caustic_core caustic_warnings)
+  set_target_properties(lights-abi-probe-${side} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${caustic_grading_dir}")
+  add_custom_command(OUTPUT "${caustic_grading_dir}/lights-abi-${side}.txt"
+                     COMMAND lights-abi-probe-${side} > "${caustic_grading_dir}/lights-abi-${side}.txt"
+                     DEPENDS lights-abi-probe-${side} VERBATIM)
+endforeach()
+target_include_directories(lights-abi-probe-reference PRIVATE "${PROJECT_SOURCE_DIR}/reference"
+                           "${PROJECT_SOURCE_DIR}/skeleton/framework")
+target_include_directories(lights-abi-probe-skeleton PRIVATE "${PROJECT_SOURCE_DIR}/skeleton/student"
+                           "${PROJECT_SOURCE_DIR}/skeleton/framework")
+add_custom_target(lights-abi ALL DEPENDS "${caustic_grading_dir}/lights-abi-reference.txt"
+                                         "${caustic_grading_dir}/lights-abi-skeleton.txt")
 # The per-task unit tests (skeleton/tests/tasks/, the "unit tests" cases): compiled once
 # here against the reference's lights.h, which is what every task group but A1.2 links them
 # with (the A1.2 group compiles the test files that include lights.h again, against the
@@ -22,7 +49,10 @@ file(GENERATE OUTPUT "${caustic_grading_dir}/toolchain.json" CONTENT "{
   \"binaryDir\": \"${CMAKE_BINARY_DIR}\",
   \"skeletonDir\": \"${PROJECT_SOURCE_DIR}/skeleton\",
   \"referenceDir\": \"${PROJECT_SOURCE_DIR}/reference\",
-  \"twoCallDirectLighting\": \"${PROJECT_SOURCE_DIR}/tests/alternatives/two-call-lights/direct_lighting.cpp\",
+  \"referenceTwoCallObjects\": \"${caustic_grading_dir}/reference-two-call-objects.txt\",
+  \"lightsAbiProbe\": \"${CMAKE_CURRENT_LIST_DIR}/lights_abi_probe.cpp\",
+  \"lightsAbiReference\": \"${caustic_grading_dir}/lights-abi-reference.txt\",
+  \"lightsAbiSkeleton\": \"${caustic_grading_dir}/lights-abi-skeleton.txt\",
   \"coreTargets\": \"${caustic_grading_dir}/caustic-core-targets.cmake\",
   \"coreLibrary\": \"$<TARGET_FILE:caustic_core>\",
   \"referenceObjects\": \"${caustic_grading_dir}/reference-objects.txt\",
@@ -44,7 +74,8 @@ exec python3 \"${CMAKE_CURRENT_LIST_DIR}/grade.py\" --toolchain \"${caustic_grad
 " FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 # grade needs these built (it links the prebuilt objects into submissions).
 add_custom_target(grader ALL)
-add_dependencies(grader trace-reference trace compare-images reference-objects caustic_core grader-test-objects)
+add_dependencies(grader trace-reference trace compare-images reference-objects reference-two-call-objects
+                 caustic_core grader-test-objects lights-abi)
 
 # ---- Opt-in studies of the grader (tests/docs/grader.md) ----------------------------------
 # Fairness: the reference graded with many seeds (about 45 CPU-seconds a seed).

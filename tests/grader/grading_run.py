@@ -24,7 +24,7 @@ import submission_build
 import unit_tests
 from cpu_quota import usable_cpus
 from private_paths import private_paths
-from sandbox import Limits, Mount, Sandbox, read_output
+from sandbox import GraderInterrupted, Limits, Mount, Sandbox, read_output
 from submission_files import remove_tree
 
 RENDER_OUTPUT_BYTES = 64 << 10
@@ -280,6 +280,14 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
             results.add(entry["name"], entry["score"], entry["max_score"], entry["passed"], entry["output"],
                         entry["visibility"], entry["extra_data"])
             save()
+        results.complete = True
+        save()
+    except GraderInterrupted as error:
+        # Something outside the sandbox killed a step twice (sandbox.py): no verdict on the
+        # submission can come from that. What was graded stays, marked as not complete.
+        results.interrupted = str(error)
+        save()
+        raise
     finally:
         progress.finish()
         remove_tree(scratch)

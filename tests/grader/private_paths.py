@@ -7,9 +7,10 @@ program runs as an unprivileged user who can read every world-readable file, so 
 protect()s these: owner root, mode 0700 (0600 for a file). That is a lasting change to the
 checkout's modes, made only in that mode; root (the grader) still reads them.
 
-Not here: the prebuilt reference objects and the framework (the build links them: the
-sandbox reads a copy of them, staging.py), the submission's own folder (copied into the
-scratch by the grader first).
+The reference's prebuilt objects are here too: the link step reads copies of them, made in
+the scratch for that step only (submission_build.py). Not here: the framework and its library
+(the sandbox reads a copy, staging.py), the submission's own folder (copied into the scratch
+by the grader first).
 """
 from __future__ import annotations
 
@@ -18,13 +19,17 @@ import pathlib
 
 def private_paths(toolchain: dict, manifest) -> list[pathlib.Path]:
     """The reference images (visible and hidden), the manifest and its include, the reference
-    solution's sources, the grader and its tests (tests/), and the reference's own programs
-    (build/bin: trace-reference would render a perfect image for a submission that ran it)."""
+    solution's sources and objects, the grader and its tests (tests/), and the reference's own
+    programs (build/bin: trace-reference would render a perfect image for a submission that ran it)."""
     source = pathlib.Path(toolchain["sourceDir"])
     paths = [manifest.path, manifest.directory / "references", pathlib.Path(toolchain["referenceDir"]),
              source / "tests", pathlib.Path(toolchain["traceReference"]).parent]
     if manifest.hidden_dir:  # the hidden test cases' file and their references
         paths.append(manifest.hidden_dir)
+    for key in ("referenceObjects", "referenceTwoCallObjects"):  # each object library's folder (*.dir)
+        for listed in pathlib.Path(toolchain[key]).read_text().split() if key in toolchain else []:
+            path = pathlib.Path(listed)
+            paths += [folder for folder in path.parents if folder.name.endswith(".dir")][-1:]
     # One per tree: a hidden folder covers what lies below it (and bwrap, having made it an
     # empty read-only tmpfs, could not make a mount point below it).
     paths = {p.resolve() for p in paths if p.exists()}

@@ -52,7 +52,16 @@ from pathlib import Path
 from sandbox_users import SandboxError, acquire_slot, clear_leftovers, give, kill_user, release_slot, unreachable
 from sandbox_watch import OUTPUT_STOP_FACTOR, Outcome, Watch, kill_now, read_all, signal_text, size_text
 
-__all__ = ["Limits", "Mount", "RunResult", "Sandbox", "SandboxError", "protect", "read_output", "OUTPUT_STOP_FACTOR"]
+__all__ = ["GraderInterrupted", "Limits", "Mount", "RunResult", "Sandbox", "SandboxError", "protect", "read_output",
+           "OUTPUT_STOP_FACTOR"]
+
+
+class GraderInterrupted(SandboxError):
+    """A run was ended from outside twice (Sandbox.run): the grader's fault, not the submission's."""
+
+
+class _NotStarted(SandboxError):
+    """The supervisor never said it started the program."""
 # The supervisor runs from its source text (python3 -c), so that bwrap need not see this folder.
 _SUPERVISOR = (Path(__file__).resolve().parent / "sandbox_supervisor.py").read_text()
 
@@ -88,6 +97,9 @@ class RunResult:
     isolation: str
     max_rss_bytes: int = 0  # the largest resident set of any one process
     exec_error: str | None = None  # the program could not be started at all
+    # Ended by a signal that no limit of ours sent (a SIGKILL, to it, to a compiler it ran,
+    # or to its supervisor): something outside killed it. Sandbox.run runs it again once.
+    interrupted: str | None = None
 
     @property
     def ok(self) -> bool:
@@ -440,13 +452,29 @@ class Sandbox:
             stdin=None) -> RunResult:
         """Run `argv` in `cwd` (the scratch directory or a mount). `env` is added to a minimal
         environment (PATH, HOME=scratch, TMPDIR, LANG), never the grader's own. `stdin`: None
-        (empty), bytes, or an open file."""
+        (empty) or bytes.
+
+        A run that did not start, or that something outside the sandbox killed (a SIGKILL no
+        limit of ours sent: an operator, the machine's OOM killer, another grading that kills
+        by uid), is run once more; if that happens again, GraderInterrupted: the grading must
+        stop and say so, never score the submission for it (grading_run.py). A program that
+        SIGKILLs itself looks the same, and only stops its own grading."""
         self._setup()
         with self._lock:
             self._active += 1
         try:
             self._prepare_scratch()
-            return self._run(list(map(str, argv)), Path(cwd).absolute(), limits, env, stdin)
+            why = ""
+            for attempt in (1, 2):
+                try:
+                    result = self._run(list(map(str, argv)), Path(cwd).absolute(), limits, env, stdin)
+                except _NotStarted as error:
+                    why = str(error)
+                    continue
+                if result.interrupted is None:
+                    return result
+                why = result.interrupted
+            raise GraderInterrupted(f"{Path(str(argv[0])).name} was ended from outside the sandbox twice: {why}")
         finally:
             with self._lock:
                 self._active -= 1
@@ -503,9 +531,10 @@ class Sandbox:
                 outcome.cpu = max(outcome.cpu, float(line.split()[1]))
                 outcome.max_rss = max(outcome.max_rss, int(line.split()[2]) * 1024)
         if not any(line.startswith(("started", "exec-error")) for line in lines) and not outcome.stopped_by:
-            raise SandboxError(f"the sandbox did not start ({self.isolation}): "
+            raise _NotStarted(f"the sandbox did not start ({self.isolation}): "
                                f"{outcome.stderr.strip()[-2000:] or f'status {outcome.status}'}")
-        if ended is None:  # the supervisor itself was killed (by us on a limit, or by the program)
+        supervisor_vanished = ended is None and not outcome.stopped_by
+        if ended is None:  # the supervisor itself was killed (by us on a limit, by the program, from outside)
             ended = -signal.SIGKILL
         returncode, signal_name = (ended, None) if ended >= 0 else (None, signal_text(-ended))
         if exec_error:
@@ -525,7 +554,15 @@ class Sandbox:
         if failed and self._counts_processes() and re.search(r"(fork|clone|spawn|thread).*Resource temporarily unavailable",
                                                       text, re.I):
             hits.append(f"processes {limits.processes}")
+        interrupted = None
+        if not hits:
+            if supervisor_vanished:
+                interrupted = "its supervisor was killed"
+            elif signal_name == "SIGKILL":
+                interrupted = "it was killed by SIGKILL"
+            elif "Killed signal terminated program" in text:  # g++ when its cc1plus got a SIGKILL
+                interrupted = "the compiler was killed by SIGKILL"
         return RunResult(returncode=returncode, signal_name=signal_name, limits_hit=hits, stdout=outcome.stdout,
                          stderr=outcome.stderr, output_truncated=outcome.truncated, wall_seconds=outcome.wall,
                          cpu_seconds=outcome.cpu, isolation=self.isolation, max_rss_bytes=outcome.max_rss,
-                         exec_error=exec_error)
+                         exec_error=exec_error, interrupted=interrupted)

@@ -4,11 +4,13 @@ The checkout may lie where the sandbox's unprivileged user cannot go: a clone in
 home (/root/caustic, a user's home on Ubuntu, Gradescope's /autograder), or files made with
 umask 077. Opening that home to every user would open the grader's private files too, so
 instead the grader copies what the build needs (the framework's sources and CMake files, the
-prebuilt framework library and reference objects, the unit tests' sources and objects) into
+prebuilt framework library, the unit tests' sources and objects, the lights' layout probe) into
 a folder beside the build's scratch, owned by the grader, modes 0755 and 0644, and builds
 from that copy. In every isolation mode alike: under bubblewrap it is what is mounted, as
 the unprivileged user it is what the compiler reads. The copy holds nothing private_paths()
-lists; it is a few hundred KiB and a few MiB of objects, copied once per submission.
+lists, and none of the reference's objects either: those are copied into the scratch only for
+the link step, after every compile step (submission_build.py). It is a few hundred KiB and a
+few MiB of objects, copied once per submission.
 
 The copy mirrors the absolute paths under its folder (STAGE/root/caustic/skeleton/framework),
 so the exported CMake targets of the grader's build need one rewrite: each path below the
@@ -48,7 +50,7 @@ def _copy(source: pathlib.Path, stage: pathlib.Path) -> pathlib.Path:
 def stage_toolchain(toolchain: dict, stage: pathlib.Path) -> dict:
     """Copies what the sandboxed build reads into `stage` (made here, owned by the grader) and
     returns the toolchain with those paths in the copy. The other entries (the reference's
-    sources, the grader's programs) stay: only the grader reads them."""
+    sources and objects, the grader's programs) stay: only the grader reads them."""
     stage.mkdir()
     source_dir = pathlib.Path(toolchain["sourceDir"])
     core_targets = pathlib.Path(toolchain["coreTargets"])
@@ -58,8 +60,9 @@ def stage_toolchain(toolchain: dict, stage: pathlib.Path) -> dict:
         _copy(skeleton / part, stage)
     view = dict(toolchain, skeletonDir=str(_inside(stage, skeleton)),
                 coreLibrary=str(_copy(pathlib.Path(toolchain["coreLibrary"]), stage)))
-    lists = [("referenceObjects", True)] + ([("testObjects", True), ("testDir", False)]
-                                            if "testObjects" in toolchain else [])
+    if "lightsAbiProbe" in toolchain:
+        view["lightsAbiProbe"] = str(_copy(pathlib.Path(toolchain["lightsAbiProbe"]), stage))
+    lists = [("testObjects", True), ("testDir", False)] if "testObjects" in toolchain else []
     for key, is_list in lists:
         original = pathlib.Path(toolchain[key])
         if not is_list:  # a folder

@@ -5,30 +5,43 @@ group of student files (the files of one task, from skeleton/student-files.txt) 
 makes a program with the submission's files of that group and the reference's files for
 everything else; plus the submission's own program (all its files) for the end-to-end
 cases. Framework objects and the reference's objects come prebuilt from the grader's build
-(tests/grader/grader.cmake), so each submission compiles only its own files (twice: against
-its own lights.h and against the reference's) and the reference's files that include its
-lights.h (for the A1.2 program), and links small programs.
+(tests/grader/grader.cmake), so each submission compiles only its own files and links
+small programs.
 
-The build runs in phases, each in the sandbox, each seeing only what it needs:
-  1. "own": the submission's files (missing ones from the skeleton) and the framework;
-  2. "mixed": the submission's .cpp files again, now beside the reference's lights.h;
-  3. "lights": the reference's .cpp files compiled against the submission's lights.h, and
-     every link. No phase that compiles submission source can read the reference's sources.
+No submission text is compiled in view of anything secret, and the reference's files are
+never compiled against a submission's header. So the build has two steps, each in the
+sandbox:
+  1. compile: the submission's files against its own lights.h (and, where needed, against
+     the skeleton's, which every student has), the framework files that include lights.h,
+     the unit tests that do, and lights_abi_probe.cpp; the programs made of these alone (the
+     submission's own). The sandbox sees the framework, its library, the unit tests' sources
+     and objects, and the submission: no reference source or object, no hidden case.
+  2. link: the reference's prebuilt objects are copied into the scratch, ninja is asked
+     what it would do (it must be links only, or the step is refused), and the per-task
+     programs are linked; then the copies are deleted, before any program runs. The links
+     run with -fno-lto -fno-use-linker-plugin, so nothing in an object is compiled there.
+A program that pairs a submission's objects with the reference's is right only if both
+were compiled against headers that lay out the lights alike. The probe, compiled against the
+submission's lights.h and run in the sandbox, says how that header lays them out; the grader
+compares that with the reference's and the skeleton's (lights-abi-*.txt of the grader's build):
+  - the A1.2 program (the submission's lights.h, lights.cpp and the framework files compiled
+    against them, the reference's other files) needs the same member offsets and vtable
+    slots; with the one-call interface declared as the reference declares it, the
+    reference's direct_lighting.cpp, otherwise its two-call variant (fix (a) of A1.2);
+  - every other task's program uses the submission's file compiled against its own lights.h
+    where that header lays out the lights exactly as the reference's or the skeleton's does,
+    else the file compiled against the skeleton's lights.h;
+  - where neither fits, the task is graded with all the submission's own files, and the
+    report says why (the probe's lines that differ).
 Each student file holds one task, so a task's program needs nothing finer than files: an
 A1.3 bug in direct_lighting.cpp is in A1.3's program only, and A1.5's program (material.cpp,
 whose shade calls directLighting) runs the reference's direct_lighting.cpp.
-Where the A1.2 program cannot be built (a submission that kept the original two-call Light
-interface, so the reference's direct_lighting.cpp does not compile against its lights.h),
-the reference's two-call variant of direct_lighting.cpp is tried, and then the submission's
-own files; the report says which was used.
 
-The same phases link the per-task unit-test programs (unit_tests.py runs them): the Catch2
+The same steps link the per-task unit-test programs (unit_tests.py runs them): the Catch2
 test cases of skeleton/tests/tasks/ with the objects of that group's trace program (no
 trace_main). The test files come prebuilt against the reference's lights.h (grader.cmake);
-those that include lights.h are compiled again against the submission's in phase 1, before
-any reference source is in the scratch folder, for the A1.2 group and for the fallbacks that
-use all of the submission's own files. A test program is linked only from objects that were
-already built, so no later phase compiles the submission's code again.
+those that include lights.h are compiled again against the submission's, for the A1.2 group
+and for the fallbacks that use all of the submission's own files.
 """
 from __future__ import annotations
 
@@ -43,14 +56,15 @@ from casework.student_files import StudentFiles
 from cpu_quota import usable_cpus
 from sandbox import Limits, Mount, Sandbox
 from staging import stage_toolchain
-from submission_files import collect_submission
+from submission_files import collect_submission, remove_tree
 
 LIGHTS_HEADER = "lights.h"
 LIGHTS_SOURCE = "lights.cpp"
-# The reference's file that calls the lights' interface (A1.3), and its two-call variant
-# (fix (a) of A1.2), which the A1.2 program falls back on.
+# The reference's file that calls the lights' interface (A1.3); its two-call variant (fix (a)
+# of A1.2) is prebuilt too, for the A1.2 program of a submission that kept that interface.
 DIRECT_LIGHTING = "direct_lighting.cpp"
-TWO_CALL_SOURCE = "direct_lighting-two-call.cpp"
+# What the link step may do: link. Anything else it would run is refused (see build_submission).
+_LINK_LINE = re.compile(r"^\[\d+/\d+\] Linking CXX executable \S+$")
 BUILD_LIMITS = Limits(cpu_seconds=600, wall_seconds=900, memory_bytes=4 << 30, output_bytes=256 << 10,
                       file_bytes=512 << 20)
 
@@ -122,7 +136,7 @@ class BuildResult:
         if key in self.programs:
             return self.programs[key], None
         if "own" in self.programs:
-            return self.programs["own"], f"built with all your own files: {self.failed.get(key, 'the mixed build failed')}"
+            return self.programs["own"], f"built with all your own files: {self.failed.get(key, 'the pairing with the reference failed')}"
         return None, None
 
     def test_program_for(self, group: tuple[str, ...]) -> tuple[pathlib.Path | None, str | None]:
@@ -143,24 +157,88 @@ def group_key(group: tuple[str, ...]) -> str:
 
 
 def _prebuilt_objects(toolchain: dict) -> dict[str, pathlib.Path]:
-    """The grader's prebuilt reference objects by source name ("sampling.cpp" -> its object)."""
-    paths = map(pathlib.Path, pathlib.Path(toolchain["referenceObjects"]).read_text().split())
-    return {p.name.removesuffix(".o"): p for p in paths}
+    """The grader's prebuilt reference objects by source name ("sampling.cpp" -> its object),
+    and the two-call direct lighting as TWO_CALL_OBJECT."""
+    paths = list(map(pathlib.Path, pathlib.Path(toolchain["referenceObjects"]).read_text().split()))
+    objects = {p.name.removesuffix(".o"): p for p in paths}
+    two_call = pathlib.Path(toolchain["referenceTwoCallObjects"]).read_text().split()
+    if len(two_call) != 1:
+        raise RuntimeError(f"{toolchain['referenceTwoCallObjects']} should name one object: a grader bug")
+    objects[TWO_CALL_OBJECT] = pathlib.Path(two_call[0])
+    return objects
+
+
+TWO_CALL_OBJECT = "direct_lighting-two-call.cpp"
+
+
+def _quoted(paths) -> str:
+    return " ".join(f'"{p}"' for p in paths)
 
 
 def _target(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9_]", "_", name)
 
 
-def _cmake_project(toolchain: dict, student: StudentFiles, src: pathlib.Path, submission_id: str):
-    """The submission's CMake project: object libraries per phase, programs per group."""
+# ---- How a submission's lights.h lays out the lights, and what may be linked with what ----
+
+def read_fingerprint(text: str) -> dict[str, str]:
+    """lights_abi_probe's lines ("slot getDirection 2") as {"slot getDirection": "2"}; at most
+    64 lines of 200 characters are read (the text is untrusted)."""
+    facts = {}
+    for line in text.splitlines()[:64]:
+        key, _, value = line[:200].strip().rpartition(" ")
+        if key:
+            facts[key] = value
+    return facts
+
+
+@dataclasses.dataclass(frozen=True)
+class Pairing:
+    lights: str | None  # the A1.2 program's direct lighting: "one-call", "two-call", or None (own files)
+    others_own: bool  # the other tasks' files as compiled against the submission's lights.h
+    why: str  # what differs, for the report (empty when all fits)
+
+
+def pairing(submission: dict, reference: dict, skeleton: dict) -> Pairing:
+    """Which programs pair the submission's objects with the reference's (module docstring)."""
+    shared = [k for k in reference if k.startswith(("offset PointLight.", "offset AreaLight.", "slot getDirection",
+                                                    "slot getAttenuation"))]
+    one_call = [k for k in reference if "LightInformation" in k]
+    differ = [k for k in shared if submission.get(k) != reference[k]]
+    why = "; ".join(f"{k}: {submission.get(k, 'not said')} in your lights.h, {reference[k]} in the reference's"
+                    for k in differ)
+    if differ:
+        lights = None
+    elif all(submission.get(k) == reference[k] for k in one_call):
+        lights = "one-call"
+    else:
+        lights = "two-call"
+    return Pairing(lights, submission in (reference, skeleton), why)
+
+
+# ---- The submission's CMake project ------------------------------------------------------------
+
+@dataclasses.dataclass
+class Plan:
+    """The project's targets, by the step that makes them."""
+    text: str
+    groups: list
+    objects: dict  # program -> the graded_objects targets it needs (all compiled in step 1)
+    link_inputs: dict  # reference object name -> its path in the scratch during the link step
+    tests: dict  # unit-test program -> the owntests_* objects it needs
+
+
+def _cmake_project(toolchain: dict, student: StudentFiles, src: pathlib.Path, submission_id: str,
+                   link_dir: pathlib.Path) -> Plan:
+    """The submission's CMake project: object libraries (compiled in step 1), programs."""
     skeleton = pathlib.Path(toolchain["skeletonDir"])
     framework = skeleton / "framework"
     by_name = _prebuilt_objects(toolchain)
     cpps = [f for f in student.files if f.endswith(".cpp")]
     # The framework files compiled per solution (they include student headers): whatever the
     # reference's object library holds besides the student files (skeleton/cmake/caustic_solution.cmake).
-    callers = [name for name in by_name if name not in cpps]
+    callers = [name for name in by_name if name not in cpps and name != TWO_CALL_OBJECT]
+    link_inputs = {name: link_dir / f"{_target(name)}.o" for name in by_name}
     lines = [
         "cmake_minimum_required(VERSION 3.22...3.31)",
         "project(caustic-graded LANGUAGES CXX)",
@@ -173,57 +251,61 @@ def _cmake_project(toolchain: dict, student: StudentFiles, src: pathlib.Path, su
         "  target_link_libraries(${name} PRIVATE caustic_prebuilt::caustic_core caustic_prebuilt::caustic_warnings)",
         f'  target_compile_definitions(${{name}} PRIVATE CAUSTIC_SOLUTION_NAME="graded" '
         f'CAUSTIC_BUILD_ID="graded-{submission_id}")',
+        '  file(GENERATE OUTPUT "${CMAKE_BINARY_DIR}/objects/${name}.txt" CONTENT "$<TARGET_OBJECTS:${name}>")',
         "endfunction()",
         "function(graded_program name)",
         "  add_executable(${name} ${ARGN})",
         "  target_link_libraries(${name} PRIVATE caustic_prebuilt::caustic_core)",
+        # Link-time optimisation would compile what an object carries, with the reference's
+        # objects in view: never.
+        "  target_link_options(${name} PRIVATE -fno-lto -fno-use-linker-plugin)",
         "endfunction()",
+        f"set_source_files_properties({_quoted(link_inputs.values())} PROPERTIES GENERATED TRUE EXTERNAL_OBJECT TRUE)",
     ]
-    own, mixed, ref = src / "own", src / "mixed", src / "ref"
-    # Phase 1, own: every student file of the submission (or the skeleton), its lights.h.
+    own, public = src / "own", src / "public"
+    objects: dict[str, list] = {}
+
+    def program(name: str, parts: list[str]):
+        """parts: graded_objects targets, or reference object names (linked from the copies)."""
+        items = [f'"{link_inputs[p]}"' if p in link_inputs else f"$<TARGET_OBJECTS:{p}>" for p in parts]
+        lines.append(f"graded_program({name} {' '.join(items)})")
+        objects[name] = [p for p in parts if p not in link_inputs]
+
+    # Step 1: every student file of the submission (or the skeleton) against its own lights.h,
+    # the framework files that include it, and again against the skeleton's lights.h.
     for f in cpps:
         lines.append(f'graded_objects(own_{_target(f)} "{own}" "{own / f}")')
     for c in callers + ["trace_main.cpp"]:
         lines.append(f'graded_objects(own_{_target(c)} "{own}" "${{fw}}/{c}")')
-    own_objects = " ".join(f"$<TARGET_OBJECTS:own_{_target(f)}>" for f in cpps + callers + ["trace_main.cpp"])
-    lines.append(f"graded_program(trace-own {own_objects})")
-    # Phase 2, mixed: the submission's .cpp files (not lights.cpp) beside the reference's lights.h.
-    sources = []
     for f in cpps:
         if f != LIGHTS_SOURCE:
-            sources.append(f'"{mixed / f}"')
-            lines.append(f'graded_objects(mixed_{_target(f)} "{mixed}" "{mixed / f}")')
-    lines.append(f'graded_objects(mixed_trace_main "{mixed}" "${{fw}}/trace_main.cpp")')
-    # Phase 3, lights: the reference's .cpp files against the submission's lights.h.
-    for f in cpps + [TWO_CALL_SOURCE]:
-        if f != LIGHTS_SOURCE:
-            sources.append(f'"{ref / f}"')
-            lines.append(f'graded_objects(ref_{_target(f)} "{own}" "{ref / f}")')
-    lines.append(f"set_source_files_properties({' '.join(sources)} PROPERTIES GENERATED TRUE)")
-    # The programs. For a group of files: the group's files from the submission, the rest from
-    # the reference (prebuilt, or compiled against the submission's lights.h for the A1.2 group).
+            lines.append(f'graded_objects(public_{_target(f)} "{public}" "{public / f}")')
+    lines.append(f'graded_objects(public_trace_main "{public}" "${{fw}}/trace_main.cpp")')
+    lines.append(f'add_executable(lights-abi-probe "{toolchain["lightsAbiProbe"]}")')
+    lines.append(f'target_include_directories(lights-abi-probe PRIVATE "{own}" "${{fw}}")')
+    lines.append("target_link_libraries(lights-abi-probe PRIVATE caustic_prebuilt::caustic_warnings glm::glm)")
+    program("trace-own", [f"own_{_target(f)}" for f in cpps + callers + ["trace_main.cpp"]])
+    # Step 2: the per-task programs, the group's files from the submission, the rest the reference's.
     groups = sorted({student.group_of(t) for t in student.all_tasks()})
     for group in groups:
         name = f"trace-{_target(group_key(group))}"
         if LIGHTS_HEADER in group:
-            for variant, lighting in (("", DIRECT_LIGHTING), ("-two-call", TWO_CALL_SOURCE)):
-                objects = [f"$<TARGET_OBJECTS:own_{_target(f)}>" for f in group if f.endswith(".cpp")]
-                objects += [f"$<TARGET_OBJECTS:own_{_target(c)}>" for c in callers + ["trace_main.cpp"]]
-                for f in cpps:
-                    if f not in group:
-                        objects.append(f"$<TARGET_OBJECTS:ref_{_target(lighting if f == DIRECT_LIGHTING else f)}>")
-                lines.append(f"graded_program({name}{variant} {' '.join(objects)})")
+            for variant, lighting in (("", DIRECT_LIGHTING), ("-two-call", TWO_CALL_OBJECT)):
+                parts = [f"own_{_target(f)}" for f in group if f.endswith(".cpp")]
+                parts += [f"own_{_target(c)}" for c in callers + ["trace_main.cpp"]]
+                parts += [lighting if f == DIRECT_LIGHTING else f for f in cpps if f not in group]
+                program(name + variant, parts)
         else:
-            objects = [f"$<TARGET_OBJECTS:mixed_{_target(f)}>" for f in group]
-            objects += [f'"{by_name[f]}"' for f in cpps if f not in group]
-            objects += [f'"{by_name[c]}"' for c in callers] + ["$<TARGET_OBJECTS:mixed_trace_main>"]
-            lines.append(f"graded_program({name} {' '.join(objects)})")
-    tests_plan = _unit_test_programs(toolchain, student, groups, lines, src, cpps, callers, by_name)
-    return "\n".join(lines) + "\n", groups, tests_plan
+            for variant, prefix in (("", "own_"), ("-public", "public_")):
+                parts = [prefix + _target(f) for f in group]
+                parts += [f for f in cpps if f not in group] + callers + ["public_trace_main"]
+                program(name + variant, parts)
+    tests = _unit_test_programs(toolchain, student, groups, lines, src, cpps, callers, program)
+    return Plan("\n".join(lines) + "\n", groups, objects, link_inputs, tests)
 
 
 def _unit_test_programs(toolchain: dict, student: StudentFiles, groups: list, lines: list, src: pathlib.Path,
-                        cpps: list, callers: list, by_name: dict) -> dict:
+                        cpps: list, callers: list, program) -> dict:
     """Adds the unit-test programs to the project (lines); returns {program: the owntests_*
     objects it needs}. A group's test program has the objects of its trace program (without
     trace_main) and the test files holding its tasks' test cases; where its objects were
@@ -251,35 +333,33 @@ def _unit_test_programs(toolchain: dict, student: StudentFiles, groups: list, li
         lines.append(f'graded_tests(owntests_{_target(source)} "{own}" "{test_dir / "tasks" / source}")')
     plan = {}
 
-    def add(program: str, objects: list, sources: list, own_lights: bool):
+    def add(name: str, parts: list, sources: list, own_lights: bool):
         needed = [f"owntests_{_target(s)}" for s in sources if own_lights and s in lights_dependent]
-        objects = objects + [f"$<TARGET_OBJECTS:{t}>" for t in needed]
-        objects += [f'"{prebuilt_tests[s]}"' for s in sources if not (own_lights and s in lights_dependent)]
-        objects.append(f'"{prebuilt_tests["catch_main.cpp"]}"')
-        lines.append(f"graded_program({program} {' '.join(objects)})")
+        program(name, parts + needed)
+        prebuilt = [prebuilt_tests[s] for s in sources if not (own_lights and s in lights_dependent)]
+        prebuilt.append(prebuilt_tests["catch_main.cpp"])
+        lines.append(f"target_sources({name} PRIVATE {_quoted(prebuilt)})")
         # Catch2 3 is a library (Catch2 2 only headers): the prebuilt test objects need it.
-        lines.append(f"target_link_libraries({program} PRIVATE Catch2::Catch2)")
-        plan[program] = needed
+        lines.append(f"target_link_libraries({name} PRIVATE Catch2::Catch2)")
+        plan[name] = needed
 
-    own_objects = [f"$<TARGET_OBJECTS:own_{_target(f)}>" for f in cpps + callers]
     for group in groups:
         tasks = [t for t in student.all_tasks() if student.group_of(t) == group]
         sources = sorted({test.source for t in tasks for test in by_task.get(t, [])})
         if not sources:
             continue
         key = _target(group_key(group))
-        add(f"tests-own-{key}", own_objects, sources, True)  # the fallback: all the submission's files
+        add(f"tests-own-{key}", [f"own_{_target(f)}" for f in cpps + callers], sources, True)  # the fallback
         if LIGHTS_HEADER in group:
-            for variant, lighting in (("", DIRECT_LIGHTING), ("-two-call", TWO_CALL_SOURCE)):
-                objects = [f"$<TARGET_OBJECTS:own_{_target(f)}>" for f in group if f.endswith(".cpp")]
-                objects += [f"$<TARGET_OBJECTS:own_{_target(c)}>" for c in callers]
-                objects += [f"$<TARGET_OBJECTS:ref_{_target(lighting if f == DIRECT_LIGHTING else f)}>"
-                            for f in cpps if f not in group]
-                add(f"tests-{key}{variant}", objects, sources, True)
+            for variant, lighting in (("", DIRECT_LIGHTING), ("-two-call", TWO_CALL_OBJECT)):
+                parts = [f"own_{_target(f)}" for f in group if f.endswith(".cpp")]
+                parts += [f"own_{_target(c)}" for c in callers]
+                parts += [lighting if f == DIRECT_LIGHTING else f for f in cpps if f not in group]
+                add(f"tests-{key}{variant}", parts, sources, True)
         else:
-            objects = [f"$<TARGET_OBJECTS:mixed_{_target(f)}>" for f in group]
-            objects += [f'"{by_name[f]}"' for f in cpps if f not in group] + [f'"{by_name[c]}"' for c in callers]
-            add(f"tests-{key}", objects, sources, False)
+            for variant, prefix in (("", "own_"), ("-public", "public_")):
+                parts = [prefix + _target(f) for f in group] + [f for f in cpps if f not in group] + callers
+                add(f"tests-{key}{variant}", parts, sources, False)
     return plan
 
 
@@ -294,39 +374,50 @@ def _trim(output: str, limit: int = 60) -> str:
     return "\n".join(keep[:limit]).strip()
 
 
+PROBE_LIMITS = Limits(cpu_seconds=5, wall_seconds=30, memory_bytes=1 << 30, output_bytes=16 << 10, file_bytes=1 << 20)
+
+
 def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib.Path,
                      isolation: str = "auto", hide: list = ()) -> BuildResult:
     """`hide`: private_paths(), out of the compiler's reach (an #include of the reference's
     sources by absolute path would otherwise compile them in) in every mode."""
     start = time.monotonic()
     skeleton = pathlib.Path(toolchain["skeletonDir"])
-    reference = pathlib.Path(toolchain["referenceDir"])
     student = StudentFiles.read(skeleton)
     # What the sandbox reads comes from a copy beside the scratch (not in it: the scratch
     # becomes the sandbox user's), so that the checkout may lie in a 0700 home (staging.py);
-    # from here on the toolchain's paths are the copy's.
+    # from here on the toolchain's paths are the copy's. The copy holds no reference object.
     stage = scratch.with_name(scratch.name + "-toolchain")
+    original = toolchain
     toolchain = stage_toolchain(toolchain, stage)
     src = scratch / "src"
     taken, missing, ignored = collect_submission(submission, student, src)
     for f in missing:
         shutil.copyfile(skeleton / "student" / f, src / "own" / f)
+    # The submission's .cpp files beside the skeleton's lights.h (the interface every student has).
+    (src / "public").mkdir()
+    for f in student.files:
+        if f.endswith(".cpp") and f != LIGHTS_SOURCE:
+            shutil.copyfile(src / "own" / f, src / "public" / f)
+    shutil.copyfile(skeleton / "student" / LIGHTS_HEADER, src / "public" / LIGHTS_HEADER)
     digest = hashlib.sha256()
     for f in student.files:
         digest.update(f.encode() + b"\0" + (src / "own" / f).read_bytes())
     submission_id = digest.hexdigest()[:16]
-    prebuilt = _prebuilt_objects(toolchain)
-    project_text, groups, tests_plan = _cmake_project(toolchain, student, src, submission_id)
+    link_dir = scratch / "link"
+    plan = _cmake_project(toolchain, student, src, submission_id, link_dir)
     project, build = scratch / "project", scratch / "build"
     project.mkdir()
     build.mkdir()
-    (project / "CMakeLists.txt").write_text(project_text)
+    (project / "CMakeLists.txt").write_text(plan.text)
+    expected = {side: read_fingerprint(pathlib.Path(original[key]).read_text())
+                for side, key in (("reference", "lightsAbiReference"), ("skeleton", "lightsAbiSkeleton"))}
 
-    mounts = [Mount(stage)]  # the framework, its library, the prebuilt objects, the unit tests' sources
+    mounts = [Mount(stage)]  # the framework, its library, the unit tests' sources and objects, the probe
     notes, failed, limit_messages = [], {}, []
     with Sandbox(mounts, scratch=scratch, mode=isolation, hide=hide) as sandbox:
-        def step(argv, what):
-            result = sandbox.run(argv, cwd=build, limits=BUILD_LIMITS)
+        def step(argv, what, limits=BUILD_LIMITS):
+            result = sandbox.run(argv, cwd=build, limits=limits)
             if result.limits_hit:
                 limit_messages.append(f"{what}: {result.describe()}")
             return result
@@ -340,89 +431,100 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
                                configure.stdout[-3000:] + configure.stderr[-3000:])
         # As many compile jobs as the CPU quota allows (not ninja's host cores + 2: memory).
         ninja = [toolchain["makeProgram"], "-C", str(build), "-k", "0", "-j", str(usable_cpus())]
-        # Phase 1: the submission's own program.
-        own = step(ninja + ["trace-own"], "building your files")
-        if not (build / "trace-own").is_file():
-            failed["own"] = _trim(own.stdout + own.stderr) or own.describe()
-        lights_group = next(g for g in groups if LIGHTS_HEADER in g)
-        lights_key = _target(group_key(lights_group))
-        test_steps = {}  # test program -> the step that linked it (for its error message)
-
-        def build_tests(programs, what):
-            """Links the unit-test programs whose submission objects exist (with the owntests_*
-            objects they need: compiled now, in a phase with no reference source in sight)."""
-            wanted = [p for p in programs if p in tests_plan and "own" not in failed]
-            if wanted:
-                result = step(ninja + wanted, what)
-                test_steps.update((p, result) for p in wanted)
 
         def compiled(targets) -> bool:
             lists = [build / "objects" / f"{t}.txt" for t in targets]
             return all(f.is_file() and all(pathlib.Path(o).is_file() for o in f.read_text().split()) for f in lists)
 
-        # Phase 1 still: the A1.2 group's test files against the submission's lights.h.
-        build_tests([f"tests-own-{lights_key}"], "building the unit tests with your lights.h")
-        # Phase 2: the mixed objects, now with the reference's lights.h beside them.
-        (src / "mixed").mkdir()
-        for f in student.files:
-            if f.endswith(".cpp") and f != LIGHTS_SOURCE:
-                shutil.copyfile(src / "own" / f, src / "mixed" / f)
-        shutil.copyfile(reference / LIGHTS_HEADER, src / "mixed" / LIGHTS_HEADER)
-        mixed_targets = [f"trace-{_target(group_key(g))}" for g in groups if LIGHTS_HEADER not in g]
-        mixed = step(ninja + mixed_targets, "building your files beside the reference's")
-        build_tests([t.replace("trace-", "tests-", 1) for t in mixed_targets if (build / t).is_file()],
-                    "building the unit tests beside the reference's files")
-        # A group that does not build beside the reference's files is graded with all the
-        # submission's own files: its unit tests too (still before the reference's sources come).
-        build_tests([t.replace("trace-", "tests-own-", 1) for t in mixed_targets if not (build / t).is_file()],
-                    "building the unit tests with all your own files")
-        # Phase 3: the reference's sources, against the submission's lights.h.
-        (src / "ref").mkdir()
-        for f in student.files:
-            if f.endswith(".cpp") and f != LIGHTS_SOURCE:
-                shutil.copyfile(reference / f, src / "ref" / f)
-        shutil.copyfile(pathlib.Path(toolchain["twoCallDirectLighting"]), src / "ref" / TWO_CALL_SOURCE)
-        lights_target = f"trace-{lights_key}"
-        lights = step(ninja + [lights_target, lights_target + "-two-call"], "building the reference's files with "
-                      "your lights.h")
-        # Only from objects already built: the owntests_* of phase 1 (compiled here, they would
-        # see the reference's sources) and those of the trace program that did link.
-        build_tests([f"tests-{lights_key}{variant}" for variant in ("", "-two-call")
-                     if (build / f"{lights_target}{variant}").is_file()
-                     and compiled(tests_plan.get(f"tests-{lights_key}{variant}", []))], "linking the A1.2 unit tests")
+        # Step 1, compile: the submission's own program, its unit tests with all its own files,
+        # the probe; then, unless its lights.h lays out the lights as the reference's or the
+        # skeleton's does, its files against the skeleton's lights.h.
+        own = step(ninja + ["trace-own"], "building your files")
+        if not (build / "trace-own").is_file():
+            failed["own"] = _trim(own.stdout + own.stderr) or own.describe()
+        own_tests = [p for p in plan.tests if p.startswith("tests-own-")]
+        test_steps = {}  # test program -> the step that built it (for its error message)
+        if "own" not in failed and own_tests:
+            result = step(ninja + own_tests, "building the unit tests with your files")
+            test_steps.update((p, result) for p in own_tests)
+        step(ninja + ["lights-abi-probe", "public_trace_main"], "building the lights' layout probe")
+        fingerprint = {}
+        if (build / "lights-abi-probe").is_file():
+            probe = step([str(build / "lights-abi-probe")], "running the lights' layout probe", PROBE_LIMITS)
+            if probe.ok:
+                fingerprint = read_fingerprint(probe.stdout)
+        fits = pairing(fingerprint, expected["reference"], expected["skeleton"]) if fingerprint else \
+            Pairing(None, False, "the layout probe did not build or run with your lights.h")
+        public = None
+        if not fits.others_own:
+            public = step(ninja + [f"public_{_target(f)}" for f in student.files
+                                   if f.endswith(".cpp") and f != LIGHTS_SOURCE],
+                          "building your files beside the skeleton's lights.h")
+
+        # Which per-task programs to link: those whose own objects all compiled.
+        wanted = []
+        for group in plan.groups:
+            name = f"trace-{_target(group_key(group))}"
+            if LIGHTS_HEADER in group:
+                chosen = {"one-call": name, "two-call": name + "-two-call"}.get(fits.lights)
+            else:
+                chosen = name if fits.others_own else name + "-public"
+            if chosen and "own" not in failed and compiled(plan.objects[chosen]):
+                wanted.append(chosen)
+                tests = chosen.replace("trace-", "tests-", 1)
+                if tests in plan.tests and compiled(plan.objects[tests]):
+                    wanted.append(tests)
+        # Step 2, link: the reference's objects come in now, and leave before anything runs.
+        if wanted:
+            link_dir.mkdir()
+            try:
+                for name, copy in plan.link_inputs.items():
+                    shutil.copyfile(pathlib.Path(_prebuilt_objects(original)[name]), copy)
+                dry = step(ninja[:3] + ["-n"] + wanted, "checking the link step")
+                other = [line for line in dry.stdout.splitlines()
+                         if line.startswith("[") and not _LINK_LINE.match(line)]
+                if not dry.ok or other:
+                    raise RuntimeError("the link step would do more than link (a grader bug: submission_build.py): " +
+                                       "; ".join(other[:3]) + dry.stderr[-500:])
+                linked = step(ninja + wanted, "linking your files with the reference's")
+                test_steps.update((p, linked) for p in wanted if p.startswith("tests-"))
+            finally:
+                remove_tree(link_dir)
         isolation_used = sandbox.isolation
 
     programs = {}
     if (build / "trace-own").is_file():
         programs["own"] = build / "trace-own"
-    for group in groups:
-        key, target = group_key(group), f"trace-{_target(group_key(group))}"
-        if (build / target).is_file():
-            programs[key] = build / target
-        elif LIGHTS_HEADER in group and (build / (target + "-two-call")).is_file():
-            programs[key] = build / (target + "-two-call")
-            notes.append(f"A1.2 was graded with the reference's two-call {DIRECT_LIGHTING} (getDirection, then "
-                         f"getAttenuation), because the reference's {DIRECT_LIGHTING} does not compile against your "
-                         "lights.h: fine, that is fix (a) of the handout.")
-        elif "own" not in failed:
-            if LIGHTS_HEADER in group:
-                # Never the compiler's words here: they would quote the reference's sources.
-                message = "the reference's files do not compile against your lights.h"
-            else:
-                message = _trim(mixed.stdout + mixed.stderr) or "it did not build"
-            failed[key] = (f"your {', '.join(group)} did not build beside the reference's other files "
-                           f"(so this task is graded with all your own files): {message[:400]}")
-            notes.append(f"{', '.join(group)}: {failed[key]}")
+    for group in plan.groups:
+        key, name = group_key(group), f"trace-{_target(group_key(group))}"
+        found = [build / n for n in (name, name + "-two-call", name + "-public") if n in wanted and (build / n).is_file()]
+        if found:
+            programs[key] = found[0]
+            if found[0].name.endswith("-two-call"):
+                notes.append(f"A1.2 was graded with the reference's two-call {DIRECT_LIGHTING} (getDirection, then "
+                             "getAttenuation), because your lights.h does not declare getAllLightInformation as the "
+                             "reference does: fine, that is fix (a) of the handout.")
+            continue
+        if "own" in failed:
+            continue
+        if LIGHTS_HEADER in group:
+            reason = f"your lights.h lays out the lights differently from the reference's ({fits.why})" \
+                if fits.lights is None else "it did not link with the reference's files"
+        elif public is not None and not compiled(plan.objects[name + "-public"]):
+            reason = "beside the skeleton's lights.h they do not compile: " + (
+                _trim(public.stdout + public.stderr) or public.describe())[:400]
+        else:
+            reason = "they did not link with the reference's files"
+        failed[key] = (f"your {', '.join(group)} could not be paired with the reference's other files "
+                       f"(so this task is graded with all your own files): {reason}")
+        notes.append(f"{', '.join(group)}: {failed[key]}")
     test_programs, test_failed = {}, {}
-    for program in tests_plan:
-        if (build / program).is_file():
-            test_programs[program] = build / program
-        elif program in test_steps and program.startswith(f"tests-{lights_key}"):
-            # Never the compiler's words from phase 3: they could quote the reference's sources.
-            test_failed[program] = "the unit tests did not link with your lights.h and the reference's files"
-        elif program in test_steps:
-            result = test_steps[program]
-            test_failed[program] = "the unit tests did not build with your files: " + (
+    for name in plan.tests:
+        if (build / name).is_file() and (name.startswith("tests-own-") or name in wanted):
+            test_programs[name] = build / name
+        elif name in test_steps:
+            result = test_steps[name]
+            test_failed[name] = "the unit tests did not build with your files: " + (
                 _trim(result.stdout + result.stderr) or result.describe())[:600]
     return BuildResult(programs, failed, notes, taken, missing, ignored, isolation_used,
                        time.monotonic() - start, limit_messages, test_programs, test_failed)

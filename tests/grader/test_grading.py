@@ -60,6 +60,7 @@ class ReferenceTests(unittest.TestCase):
         failed = [t["name"] + ": " + t["output"][:300] for t in document["tests"] if t["status"] != "passed"]
         self.assertEqual(failed, [], f"the reference lost points with seed {seed}")
         self.assertEqual(document["score"], document["extra_data"]["max_score"])
+        self.assertTrue(document["extra_data"]["complete"])
         self.assertTrue((out / "report.html").stat().st_size > 10000)
         # One unit-test case per task, every test passed, the points mostly on the image cases.
         units = unit_cases(document)
@@ -215,8 +216,10 @@ class RobustnessTests(unittest.TestCase):
         os.killpg(process.pid, signal.SIGKILL)
         process.wait()
         self.assertGreaterEqual(finished, 3, "grading did not get far enough to be killed mid-run")
-        document = load(out)  # complete and valid
+        document = load(out)  # valid, and it says it is not a whole grading
         self.assertGreaterEqual(len(document["tests"]), 3)
+        self.assertFalse(document["extra_data"]["complete"])
+        self.assertTrue(document["output"].startswith("NOT COMPLETE"), document["output"][:200])
 
     def test_batch_grades_every_folder_and_writes_a_summary(self):
         batch = fresh("batch")

@@ -8,6 +8,7 @@ Each mode's class builds tests/grader/sandbox_misbehave.cpp inside its own sandb
 "normal run" test: the compiler works there), then runs it misbehaving. unittest, not
 pytest: Debian's python3 has no pytest. A mode this machine lacks is skipped, saying why.
 """
+import dataclasses
 import os
 import shutil
 import socket
@@ -23,7 +24,7 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
-from sandbox import Limits, Mount, RunResult, Sandbox, SandboxError, protect, read_output  # noqa: E402
+from sandbox import GraderInterrupted, Limits, Mount, RunResult, Sandbox, SandboxError, protect, read_output  # noqa: E402
 from private_paths import private_paths  # noqa: E402
 from sandbox_users import reachable_folder  # noqa: E402
 import sandbox as sandbox_module  # noqa: E402
@@ -102,6 +103,26 @@ class ModeTests:
 
     def test_abort(self):
         self.assertEqual(self.run_program("abort").signal_name, "SIGABRT")
+
+    # -- killed from outside: run again once, then the grader's fault ------------------------
+    def test_a_run_killed_from_outside_once_is_run_again(self):
+        marker = self.scratch / "killed-once"
+        marker.unlink(missing_ok=True)
+        # SIGKILL is what an operator, the OOM killer or a uid-wide kill sends; no limit of
+        # ours sends it without saying so (the wall limit, the CPU hard limit are named).
+        script = 'if [ -e killed-once ]; then echo second run; else : > killed-once; kill -9 $$; fi'
+        result = self.sandbox.run(["sh", "-c", script], cwd=self.scratch, limits=FAST)
+        self.assertTrue(result.ok, result.describe())
+        self.assertEqual(result.stdout, "second run\n")
+
+    def test_a_run_killed_from_outside_twice_interrupts_the_grading(self):
+        with self.assertRaisesRegex(GraderInterrupted, "sh was ended from outside the sandbox twice: it was killed "
+                                                       "by SIGKILL"):
+            self.sandbox.run(["sh", "-c", "kill -9 $$"], cwd=self.scratch, limits=FAST)
+        # A limit of ours is the program's own doing, never an interruption.
+        result = self.run_program("spin", limits=dataclasses.replace(FAST, wall_seconds=1))
+        self.assertIsNone(result.interrupted)
+        self.assertTrue(result.limits_hit)
 
     def test_uncaught_exception(self):
         result = self.run_program("throw")

@@ -82,13 +82,17 @@ class StageToolchainTests(unittest.TestCase):
             self.assertEqual(path.stat().st_uid, os.geteuid())
 
     def test_the_view_names_copies_and_the_copies_hold_the_files(self):
-        for key in ("skeletonDir", "coreLibrary", "coreTargets", "referenceObjects", "testDir", "testObjects"):
+        for key in ("skeletonDir", "coreLibrary", "coreTargets", "testDir", "testObjects"):
             self.assertTrue(Path(self.view[key]).is_relative_to(self.stage), key)
             self.assertTrue(Path(self.view[key]).exists(), key)
-        for key in ("referenceObjects", "testObjects"):
-            listed = Path(self.view[key]).read_text().split()
-            self.assertEqual(len(listed), 1)
-            self.assertTrue(Path(listed[0]).is_relative_to(self.stage) and Path(listed[0]).read_text() == "object")
+        listed = Path(self.view["testObjects"]).read_text().split()
+        self.assertEqual(len(listed), 1)
+        self.assertTrue(Path(listed[0]).is_relative_to(self.stage) and Path(listed[0]).read_text() == "object")
+
+    def test_no_reference_object_is_copied(self):
+        # The compile steps read the copy: a reference object there could be .incbin'ed.
+        self.assertEqual(self.view["referenceObjects"], self.toolchain["referenceObjects"])
+        self.assertEqual([p for p in self.stage.rglob("*") if "reference" in p.name], [])
         framework = Path(self.view["skeletonDir"]) / "framework"
         self.assertEqual((framework / "scene.h").read_text(), "// scene\n")
         self.assertTrue((Path(self.view["testDir"]) / "support" / "catch_main.cpp").is_file())

@@ -3,7 +3,10 @@
 Gradescope reads `score`, `execution_time`, `output`, `visibility`, `stdout_visibility` and
 `tests[]` (each: `name`, `score`, `max_score`, `status`, `output`, `visibility`, `extra_data`).
 The file is written to a temporary name and renamed, so a reader (or a grader killed half
-way) only ever finds a complete, valid file, holding every case finished so far.
+way) only ever finds a valid file, holding every case finished so far. Until the grading
+has reached every case, `extra_data.complete` is false and the first line of `output` says
+the grading is not complete: a file left by a grader that was killed or interrupted never
+reads as a finished grading.
 """
 from __future__ import annotations
 
@@ -18,6 +21,8 @@ class Results:
         self.tests: list[dict] = []
         self.notes: list[str] = []
         self.seconds = 0.0
+        self.complete = False  # set by the grading when every case has been graded
+        self.interrupted: str | None = None  # why the grading stopped before that (the grader's fault)
 
     def add(self, name: str, score: float, max_score: float, passed: bool, output: str, visibility: str,
             extra_data: dict):
@@ -41,9 +46,17 @@ class Results:
 
     def document(self) -> dict:
         lines = [self._score_line()] + self.notes
+        if self.interrupted:
+            lines.insert(0, f"NOT COMPLETE: the grader was interrupted ({self.interrupted}); {len(self.tests)} "
+                            "test cases were graded before that. This is not your grade: the course staff "
+                            "will grade your submission again.")
+        elif not self.complete:
+            lines.insert(0, f"NOT COMPLETE: the grading is still running or was stopped; {len(self.tests)} test "
+                            "cases graded so far.")
         return {"score": self.score, "execution_time": round(self.seconds, 1), "output": "\n".join(lines),
                 "visibility": "visible", "stdout_visibility": "hidden", "tests": self.tests,
-                "extra_data": dict(self.extra, max_score=self.max_score)}
+                "extra_data": dict(self.extra, max_score=self.max_score, complete=self.complete,
+                                   **({"interrupted": self.interrupted} if self.interrupted else {}))}
 
     def _score_line(self) -> str:
         if not self.gradescope:
