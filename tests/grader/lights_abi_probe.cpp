@@ -63,8 +63,8 @@ void printOneCall()
         std::printf("offset LightInformation.attenuation %zu\n", offsetof(Information, attenuation));
     }
     if constexpr (requires { &L::getAllLightInformation; }) {
-        constexpr bool declared = std::is_same_v<decltype(&L::getAllLightInformation),
-                                                 Information (L::*)(const caustic::Vec3&) const>;
+        constexpr bool declared =
+            std::is_same_v<decltype(&L::getAllLightInformation), Information (L::*)(const caustic::Vec3&) const>;
         if constexpr (declared) {
             std::printf("slot getAllLightInformation %ld\n", vtableSlot(&L::getAllLightInformation));
         } else {
