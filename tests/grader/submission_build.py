@@ -518,6 +518,11 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
         failed[key] = (f"your {', '.join(group)} could not be paired with the reference's other files "
                        f"(so this task is graded with all your own files): {reason}")
         notes.append(f"{', '.join(group)}: {failed[key]}")
+    if any(p.name.endswith("-public") for p in programs.values()):
+        notes.append("Your lights.h lays out the lights otherwise than the reference's lights.h"
+                     + (f" ({fits.why})" if fits.why else " (its classes' sizes differ)") +
+                     ", so for the per-task programs your other files were compiled against the skeleton's "
+                     "lights.h: that is fine as long as they use only what it declares.")
     test_programs, test_failed = {}, {}
     for name in plan.tests:
         if (build / name).is_file() and (name.startswith("tests-own-") or name in wanted):
