@@ -115,6 +115,10 @@ def main(argv=None) -> int:
         results.seconds = time.monotonic() - start
         results.write()
         report.write_report(out / "report.html", "caustic: public test cases", results.document(), case_dirs)
+    # Every case is done: results.json stops saying "NOT COMPLETE" (what a run stopped half way leaves).
+    results.complete = True
+    results.write()
+    report.write_report(out / "report.html", "caustic: public test cases", results.document(), case_dirs)
     progress.finish()
     if not arguments.quiet:
         print(report.console_table(results.document()))

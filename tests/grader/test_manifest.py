@@ -97,12 +97,24 @@ class HiddenOutcomeTests(unittest.TestCase):
                 results.add("A1.1 visible", 6, 6, True, "passed", "visible", {})
                 results.add("A1.4 later", 0, 4, False, "FAILED: 3 tests rejected\nBlock ...", "after_due_date", {})
                 results.add("A2.4 hidden", 0, 4, False, "FAILED", "hidden", {})
+                results.complete = True  # as the grading sets it after its last case
                 return results.document()
             shown = document(gradescope=True)
             self.assertEqual(shown["output"].splitlines()[0],
                              "Visible test cases: 6 of 6 points. Another 8 points are graded in cases shown later.")
             self.assertEqual(shown["tests"][1]["output"], "FAILED: 3 tests rejected")  # the verdict line only
             self.assertEqual(document(gradescope=False)["output"].splitlines()[0], "Score 6 of 14.")
+
+    def test_an_unfinished_grading_says_so_before_its_score(self):
+        with tempfile.TemporaryDirectory() as scratch:
+            results = Results(pathlib.Path(scratch) / "results.json", gradescope=True, extra={})
+            results.add("A1.1 visible", 6, 6, True, "passed", "visible", {})
+            self.assertTrue(results.document()["output"].startswith("NOT COMPLETE: the grading is still running"))
+            self.assertFalse(results.document()["extra_data"]["complete"])
+            results.interrupted = "trace was ended from outside the sandbox twice"
+            document = results.document()
+            self.assertTrue(document["output"].startswith("NOT COMPLETE: the grader was interrupted (trace was ended"))
+            self.assertEqual(document["extra_data"]["interrupted"], results.interrupted)
 
 
 class UnknownKeyTests(unittest.TestCase):
