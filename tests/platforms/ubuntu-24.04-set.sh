@@ -6,7 +6,10 @@
 # stays claimed by version range only, is in tests/platforms/README.md.
 #
 #   Ubuntu 24.04       here
-#   g++ 13.2           Debian 13's g++-13 (13.3), as CXX
+#   g++ 13.2           not assembled: Debian 13's C++ libraries are built by g++ 14 and need
+#                      its libstdc++ (linking OpenEXR with g++-13 fails: libIlmThread needs
+#                      __cxa_call_terminate@CXXABI_1.3.15); Debian 13's own g++ 14 builds,
+#                      and 13 is claimed from the range run (11, 12, 14)
 #   CMake 3.28.3       its PyPI wheel, in a venv under /usr/local/lib, linked first on PATH
 #   clang-format 18    Debian 13's clang-format-18, as clang-format (the style test must
 #                      use the pinned formatter, not this one)
@@ -18,7 +21,7 @@ export DEBIAN_FRONTEND=noninteractive
 [[ "$ID:$VERSION_ID" == debian:13 ]] || { echo "ubuntu-24.04-set.sh: needs a Debian 13 chroot, not $ID $VERSION_ID" >&2; exit 2; }
 
 apt-get update -qq
-apt-get install -y -qq --no-install-recommends g++-13 clang-format-18 python3-venv >/dev/null
+apt-get install -y -qq --no-install-recommends clang-format-18 python3-venv >/dev/null
 ln -sf /usr/bin/clang-format-18 /usr/local/bin/clang-format
 
 # CMake 3.28.3 from its PyPI wheel, linked into /usr/local/bin (first on the standard PATH;
@@ -28,6 +31,4 @@ python3 -m venv "$venv"
 "$venv/bin/pip" install --quiet --disable-pip-version-check cmake==3.28.3
 for program in cmake ctest cpack; do ln -sf "$venv/bin/$program" "/usr/local/bin/$program"; done
 
-echo 'export CXX=g++-13' > /etc/profile.d/caustic-ubuntu-24.04.sh
-echo "ubuntu-24.04-set.sh: $(cmake --version | head -1); $(g++-13 --version | head -1);" \
-    "$(clang-format --version); CXX=g++-13 in login shells"
+echo "ubuntu-24.04-set.sh: $(cmake --version | head -1); $(clang-format --version)"
