@@ -64,9 +64,17 @@ TEST_CASE("A2.1 area-light photons: flux pi Le A and cosine-distributed directio
             1;
     });
     const double level = testing::sidakLevel(0.01, 2);
-    CHECK(testing::chiSquarePValue(cosineCells, std::vector<double>(kCells, kSamples / double(kCells))) > level);
-    CHECK(testing::chiSquarePValue(pointCells,
-                                   std::vector<double>(kCells * kCells, kSamples / double(kCells * kCells))) > level);
+    // Under the level: the directions are not cosine-distributed about the light's normal.
+    {
+        INFO("chi-square p-value of the photon directions against cos(theta)/pi; it must exceed " << level);
+        CHECK(testing::chiSquarePValue(cosineCells, std::vector<double>(kCells, kSamples / double(kCells))) > level);
+    }
+    // Under the level: the photons do not leave uniformly distributed points of the square.
+    {
+        INFO("chi-square p-value of the photon origins against uniform over the square; it must exceed " << level);
+        CHECK(testing::chiSquarePValue(
+                  pointCells, std::vector<double>(kCells * kCells, kSamples / double(kCells * kCells))) > level);
+    }
 }
 
 TEST_CASE("A2.1 point-light photons: flux 4 pi I and uniform directions", "[statistical][A2.1]")
@@ -85,8 +93,16 @@ TEST_CASE("A2.1 point-light photons: flux 4 pi I and uniform directions", "[stat
     });
     const double level = testing::sidakLevel(0.01, 2);
     const std::vector<double> expected(kCells, kSamples / double(kCells));
-    CHECK(testing::chiSquarePValue(zCells, expected) > level);
-    CHECK(testing::chiSquarePValue(phiCells, expected) > level);
+    // Uniform over the sphere means z uniform in [-1, 1] and phi uniform: a p-value under the
+    // level says which of the two is not (z = cos(theta) with theta uniform crowds the poles).
+    {
+        INFO("chi-square p-value of the photon directions' z against uniform in [-1, 1]; it must exceed " << level);
+        CHECK(testing::chiSquarePValue(zCells, expected) > level);
+    }
+    {
+        INFO("chi-square p-value of the photon directions' azimuth against uniform; it must exceed " << level);
+        CHECK(testing::chiSquarePValue(phiCells, expected) > level);
+    }
 }
 
 TEST_CASE("A2.2 global map: every diffuse landing is stored with the flux it arrived with", "[unit][A2.2]")

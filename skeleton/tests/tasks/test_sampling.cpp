@@ -37,7 +37,12 @@ TEST_CASE("A1.1 cosine-weighted hemisphere sampling matches cos(theta)/pi (chi-s
             observed[i * kPhiCells + j] += 1.0;
         });
         INFO("normal " << normal.x << ' ' << normal.y << ' ' << normal.z);
+        INFO(belowHorizon << " of " << kSamples << " directions were below the surface or not unit length");
         CHECK(belowHorizon == 0);
+        // A p-value under the level: the directions are not distributed as cos(theta)/pi about
+        // this normal (uniform over the hemisphere, sqrt on the wrong variable, another axis).
+        INFO("chi-square p-value of the directions against cos(theta)/pi over " << kThetaCells * kPhiCells
+                                                                                << " cells; it must exceed " << level);
         CHECK(testing::chiSquarePValue(observed, expected) > level);
     }
 }
@@ -47,6 +52,7 @@ TEST_CASE("A1.2 area-light points are uniform over the square (chi-square)", "[s
     const auto scene = testing::sceneFromText(R"(SBT-raytracer 1.0
 translate(0.3, 2, -0.1, rotate(1, 0, 0, 1.5707963267948966, scale(0.5, 1.5, 1,
     square { material = { emissive = (4, 4, 4); }; }))))");
+    INFO("the framework made one AreaLight from the scene's emissive square (lights.h, scene.cpp)");
     REQUIRE(scene->lights().size() == 1);
     const auto& light = dynamic_cast<const AreaLight&>(*scene->lights()[0]);
     const std::vector<Vec3> points = {Vec3(0.3, 0, -0.1), Vec3(2, 1, 1), Vec3(0, 1.9, 0)};
@@ -70,7 +76,13 @@ translate(0.3, 2, -0.1, rotate(1, 0, 0, 1.5707963267948966, scale(0.5, 1.5, 1,
             const int i = std::clamp(int(u * kCells), 0, kCells - 1), j = std::clamp(int(v * kCells), 0, kCells - 1);
             observed[i * kCells + j] += 1.0;
         });
+        INFO("shading point " << P.x << ' ' << P.y << ' ' << P.z);
+        INFO(offSquare << " of " << kSamples << " light points (P + distance * direction) lay off light.square");
         CHECK(offSquare == 0);
+        // Under the level: the points are not uniform over the square (e.g. a fixed point, or
+        // u and v not independent uniform numbers).
+        INFO("chi-square p-value of the points against uniform over " << kCells * kCells << " cells; it must exceed "
+                                                                      << level);
         CHECK(testing::chiSquarePValue(observed, expected) > level);
     }
 }
