@@ -135,3 +135,8 @@ endforeach()
 set_tests_properties("grader: the reference is linked, never compiled with or in view of a submission (ProjectTests)"
                      "grader: the reference is linked, never compiled with or in view of a submission (PairingTests)"
                      PROPERTIES LABELS "unit;grader" TIMEOUT 60)
+# A batch row of an interrupted grading: no score, NOT COMPLETE, the batch exits 3 (stand-in gradings).
+add_test(NAME "grader: a batch records an interrupted grading as not complete, never as a score"
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/test_batch_rows.py")
+set_tests_properties("grader: a batch records an interrupted grading as not complete, never as a score"
+                     PROPERTIES LABELS "unit;grader")
