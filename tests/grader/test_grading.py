@@ -61,6 +61,11 @@ class ReferenceTests(unittest.TestCase):
         self.assertEqual(failed, [], f"the reference lost points with seed {seed}")
         self.assertEqual(document["score"], document["extra_data"]["max_score"])
         self.assertTrue(document["extra_data"]["complete"])
+        # Every per-task program paired the reference's own objects (submission_build.py): no
+        # fallback to all its own files, no files compiled against the skeleton's lights.h.
+        build_output = next(t["output"] for t in document["tests"] if t["name"].startswith("Build"))
+        for fallback in ("all your own files", "lays out the lights otherwise", "two-call"):
+            self.assertNotIn(fallback, build_output)
         self.assertTrue((out / "report.html").stat().st_size > 10000)
         # One unit-test case per task, every test passed, the points mostly on the image cases.
         units = unit_cases(document)

@@ -9,7 +9,9 @@ is the submission's, the framework's or the unit tests'; the reference's files c
 objects to link. PairingTests feed the layout comparison with the two headers the grader
 knows and with headers a student may write. LiveTests build submissions that try to read
 the reference's objects while they compile (an .incbin by the paths a compile could know)
-and one whose lights.h moves a member the reference's files read.
+and one whose lights.h moves a member the reference's files read. That the reference itself
+pairs every task with its own objects is checked where it is graded anyway (test_grading.py
+ReferenceTests: its Build test names no fallback).
 """
 from __future__ import annotations
 
@@ -181,13 +183,6 @@ class LiveTests(unittest.TestCase):
         self.assertIn("all your own files", note)
         # The other tasks: their files compiled against the skeleton's lights.h instead.
         self.assertEqual(result.programs["sampling.cpp"].name, "trace-sampling_cpp-public")
-
-    def test_the_reference_pairs_every_task_with_its_own_objects(self):
-        result = self.build("reference", lambda folder: None)
-        self.assertEqual(result.failed, {})
-        names = sorted(p.name for p in result.programs.values())
-        self.assertFalse([n for n in names if n.endswith(("-public", "-two-call"))], names)
-        self.assertEqual(len(result.test_programs), len({p for p in result.test_programs if p.startswith("tests-own-")}) * 2)
 
 
 def main():
