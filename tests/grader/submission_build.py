@@ -225,6 +225,7 @@ class Plan:
     groups: list
     objects: dict  # program -> the graded_objects targets it needs (all compiled in step 1)
     link_inputs: dict  # reference object name -> its path in the scratch during the link step
+    prebuilt: dict  # reference object name -> the grader's prebuilt object, copied there for that step
     tests: dict  # unit-test program -> the owntests_* objects it needs
 
 
@@ -301,7 +302,7 @@ def _cmake_project(toolchain: dict, student: StudentFiles, src: pathlib.Path, su
                 parts += [f for f in cpps if f not in group] + callers + ["public_trace_main"]
                 program(name + variant, parts)
     tests = _unit_test_programs(toolchain, student, groups, lines, src, cpps, callers, program)
-    return Plan("\n".join(lines) + "\n", groups, objects, link_inputs, tests)
+    return Plan("\n".join(lines) + "\n", groups, objects, link_inputs, by_name, tests)
 
 
 def _unit_test_programs(toolchain: dict, student: StudentFiles, groups: list, lines: list, src: pathlib.Path,
@@ -479,7 +480,7 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
             link_dir.mkdir()
             try:
                 for name, copy in plan.link_inputs.items():
-                    shutil.copyfile(pathlib.Path(_prebuilt_objects(original)[name]), copy)
+                    shutil.copyfile(plan.prebuilt[name], copy)
                 dry = step(ninja[:3] + ["-n"] + wanted, "checking the link step")
                 other = [line for line in dry.stdout.splitlines()
                          if line.startswith("[") and not _LINK_LINE.match(line)]
