@@ -4,7 +4,7 @@
 # ---- Sandbox (sandbox.py, issue 8): every build and run of submission code isolated -----
 # One entry per isolation mode; a mode this machine lacks (bubblewrap in a container that
 # forbids namespaces, the unprivileged user when not root) is reported as skipped.
-foreach(mode Bubblewrap User LimitsOnly Describe)
+foreach(mode Bubblewrap User LimitsOnly Cgroup Describe)
   set(name "grader: sandbox contains misbehaving programs (${mode}Tests)")
   add_test(NAME "${name}"
     COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/test_sandbox.py"

@@ -13,13 +13,19 @@ Isolation, strongest first; mode "auto" takes the first that works here (probed 
               process tree dies with it. As root, it also runs as an unprivileged user.
   user        root only: an unprivileged user per live Sandbox ("caustic-grader", then
               "caustic-grader1", ... when several are alive at once, so that one submission
-              cannot reach another's scratch), which owns the scratch (mode 0700); every
-              process of that user is killed when its runs end. It CANNOT prevent reading
+              cannot reach another's scratch), which owns the scratch (mode 0700); each run's
+              processes are killed by its cgroup when it ends (by uid only where no cgroup
+              can be made, which the isolation line says). It CANNOT prevent reading
               world-readable files (so protect() the references, the manifest, the reference
               solution, other submissions and the grader's outputs), writing world-writable
               places (/tmp, /var/tmp, /dev/shm: its files there are deleted at close()),
               network access, or seeing other processes' command lines.
   none        limits only, as the grader's own user (development without root or bwrap).
+
+Where the grader is root and may make cgroups, every run (in either mode) has one of its
+own (sandbox_cgroup.py): what it started is killed by it, never by a uid another grading may
+share, and the CPU is shared by run, so a run with many busy processes slows its neighbours
+no more than one run would.
 
 Limits, for every process the program starts: RLIMIT_CPU (per process: the wall limit bounds
 the tree), RLIMIT_AS, RLIMIT_FSIZE, RLIMIT_NPROC (only where it counts this sandbox alone:
@@ -49,6 +55,7 @@ import weakref
 from dataclasses import dataclass
 from pathlib import Path
 
+from sandbox_cgroup import RunGroups
 from sandbox_users import SandboxError, acquire_slot, clear_leftovers, give, kill_user, release_slot, unreachable
 from sandbox_watch import OUTPUT_STOP_FACTOR, Outcome, Watch, kill_now, read_all, signal_text, size_text
 
@@ -255,8 +262,10 @@ _probe_cache: dict[tuple, str | None] = {}
 _probe_lock = threading.Lock()
 
 
-def _supervised(command: list[str]) -> list[str]:
-    return [_python(), "-I", "-S", "-c", _SUPERVISOR, "-1", "", "children"] + command  # may be root: children only
+def _supervised(command: list[str], gate_fd: int = -1) -> list[str]:
+    # It may be root: its children only; with a run group (gate_fd), the grader kills the rest.
+    scope = "group" if gate_fd >= 0 else "children"
+    return [_python(), "-I", "-S", "-c", _SUPERVISOR, "-1", str(gate_fd), "", scope] + command
 
 
 def _python() -> str:
@@ -281,6 +290,7 @@ class Sandbox:
         self._kind = None  # "bubblewrap" | "user" | "none", decided on first use
         self._variant = None  # bubblewrap as "user" (the sandbox's user makes the namespaces) or "root" + setpriv
         self._slot = None
+        self._groups = None  # RunGroups where each run gets a cgroup of its own (sandbox_cgroup.py)
         self._why_no_bwrap = ""
         self._finalizer = None
 
@@ -297,6 +307,8 @@ class Sandbox:
                 self._finalizer = weakref.finalize(self, release_slot, self._slot)
             self.scratch.mkdir(parents=True, exist_ok=True)
             self._prepare_scratch()
+            if root and self.mode != "none" and RunGroups.shared().usable():
+                self._groups = RunGroups.shared()
             if self.mode in ("auto", "bubblewrap"):
                 for variant in (("user", "root") if root else ("user",)):
                     problem = self._probe(variant)
@@ -312,7 +324,9 @@ class Sandbox:
             if moved:
                 raise SandboxError(f"mounts at another path need bubblewrap ({self.isolation}): {', '.join(moved)}")
             if self._kind == "user":
-                self._slot.kill_by_uid = True  # nothing but its uid finds what it started
+                # Its runs' cgroups find what they started; without them, nothing but the uid does.
+                self._slot.kill_by_uid = self._groups is None
+                self._slot.user_mode = True
                 clear_leftovers(self._slot)
                 for path in self.hide:  # what bwrap would cover, the user must not reach
                     protect(path)
@@ -358,11 +372,13 @@ class Sandbox:
     @property
     def isolation(self) -> str:
         self._setup()
+        groups = f", {self._groups.describe()}" if self._groups else ""
         if self._kind == "bubblewrap":
             who = f" as unprivileged user '{self._slot.name}'" if self._slot else ""
-            return f"bubblewrap (no network, read-only framework, private /tmp){who} + limits"
+            return f"bubblewrap (no network, read-only framework, private /tmp){who}{groups} + limits"
         if self._kind == "user":
-            return f"unprivileged user '{self._slot.name}' + limits (no bubblewrap: {self._why_no_bwrap})"
+            found = groups or ", processes found by uid (" + RunGroups.shared().describe() + ")"
+            return f"unprivileged user '{self._slot.name}'{found} + limits (no bubblewrap: {self._why_no_bwrap})"
         if os.geteuid() == 0:
             return "limits only (as root: mode none, no protection of files)"
         return "limits only (not root, no bubblewrap)" if self.mode == "auto" else "limits only (mode none)"
@@ -420,7 +436,7 @@ class Sandbox:
             command += ["setpriv", f"--reuid={self._slot.uid}", f"--regid={self._slot.gid}", "--clear-groups",
                         "--inh-caps=-all", "--bounding-set=-all", "--no-new-privs", "--"]
         # Inside bwrap's pid namespace, as the sandbox's user: it may kill all it can reach.
-        return command + [_python(), "-I", "-S", "-c", _SUPERVISOR, str(status_fd), limits_arg, "user"] + list(argv)
+        return command + [_python(), "-I", "-S", "-c", _SUPERVISOR, str(status_fd), "-1", limits_arg, "user"] + list(argv)
 
     def _limits_arg(self, limits: Limits) -> str:
         import resource
@@ -483,17 +499,27 @@ class Sandbox:
                 kill_user(self._slot.uid)  # whatever escaped its supervisor (user mode)
 
     def _run(self, argv, cwd, limits, env, stdin) -> RunResult:
+        group = self._groups.new() if self._groups else None
+        try:
+            return self._run_in(group, argv, cwd, limits, env, stdin)
+        finally:
+            if group:
+                group.kill_and_remove()  # what the run started, and nothing else
+
+    def _run_in(self, group, argv, cwd, limits, env, stdin) -> RunResult:
         status_read, status_write = os.pipe()
+        gate_read, gate_write = os.pipe() if group else (-1, -1)
         limits_arg = self._limits_arg(limits)
         if self._kind == "bubblewrap":
             command = _supervised(self._bwrap_command(self._variant, argv, cwd, limits_arg, status_write,
-                                                      temporary_bytes=limits.file_bytes))
+                                                      temporary_bytes=limits.file_bytes), gate_read)
             popen_cwd = "/"
         else:
-            # The user mode's dedicated user may kill all it can reach; the limits-only mode runs
-            # as the grader's own user and kills its children alone.
-            scope = "user" if self._kind == "user" and self._slot else "children"
-            command = [_python(), "-I", "-S", "-c", _SUPERVISOR, str(status_write), limits_arg, scope] + argv
+            # With a run group the grader kills the rest; without, the user mode's dedicated user
+            # may kill all it can reach, and the limits-only mode (the grader's own user) its children.
+            scope = "group" if group else "user" if self._kind == "user" and self._slot else "children"
+            command = [_python(), "-I", "-S", "-c", _SUPERVISOR, str(status_write), str(gate_read), limits_arg,
+                       scope] + argv
             popen_cwd = cwd
         owned_stdin = None
         if isinstance(stdin, (bytes, str)):  # a file, not a pipe: no writer thread, no deadlock
@@ -505,21 +531,37 @@ class Sandbox:
         start = time.monotonic()
         try:
             process = subprocess.Popen(command, stdin=stdin if stdin is not None else subprocess.DEVNULL,
-                                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, pass_fds=(status_write,),
+                                       stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                       pass_fds=(status_write,) + ((gate_read,) if group else ()),
                                        cwd=popen_cwd, env=self._environment(env), start_new_session=True,
                                        **self._popen_user(self._variant), **extra)
         finally:
-            os.close(status_write)
+            for fd in (status_write, gate_read):
+                if fd >= 0:
+                    os.close(fd)
             if owned_stdin:
                 owned_stdin.close()
+        if group:
+            try:
+                group.add(process.pid)  # it waits at the gate: nothing of the program has run yet
+                os.write(gate_write, b"g")
+            except OSError as error:
+                kill_now(process)
+                process.wait()
+                os.close(status_read)
+                raise SandboxError(f"cannot start the run in its cgroup {group.path}: {error}")
+            finally:
+                os.close(gate_write)
         try:
             writable = [self.scratch] + [m.source for m in self.mounts if m.writable]
-            outcome = Watch(process, limits, writable).watch(start)
+            outcome = Watch(process, limits, writable, on_exit=group.kill if group else None).watch(start)
         except BaseException:
             kill_now(process)
             raise
         finally:
             report = read_all(status_read)
+        if group:
+            outcome.cpu = max(outcome.cpu, group.cpu_seconds())  # orphans' time too, waited for or not
         return self._result(outcome, report, limits)
 
     def _result(self, outcome: Outcome, report: str, limits: Limits) -> RunResult:

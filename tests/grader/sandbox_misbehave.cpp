@@ -4,11 +4,14 @@
 //   sandbox_misbehave hello | exit N | segfault | abort | throw | spin | sleep | ignore-term
 //   sandbox_misbehave allocate | flood | big-file PATH | many-files | fork-bomb TOKEN | orphan TOKEN [stay]
 //   sandbox_misbehave read PATH... | write PATH... | connect PORT
+//   sandbox_misbehave busy-children TOKEN N | cpu-work SECONDS
 //
 // TOKEN only marks the processes' command lines, so that the test can look for survivors.
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
+#include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -26,6 +29,13 @@ namespace {
 [[noreturn]] void sleepForever()
 {
     for (;;) pause();
+}
+
+double processCpuSeconds()
+{
+    timespec now{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+    return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
 void report(const char* path, const char* verb, bool succeeded)
@@ -102,6 +112,21 @@ int main(int argc, char** argv)
             _exit(1);
         }
         if (argc > 3) sleepForever();
+    } else if (mode == "busy-children") {  // a neighbour that takes the CPU: N busy sessions
+        const int count = argc > 3 ? std::atoi(argv[3]) : 40;
+        for (int i = 0; i < count; ++i)
+            if (fork() == 0) {
+                setsid();  // a session of its own: a scheduler group per session (autogroup) if nothing else
+                for (volatile unsigned long spin = 0;; ++spin) {
+                }
+            }
+        while (wait(nullptr) > 0) {
+        }
+    } else if (mode == "cpu-work") {  // the correct neighbour: a fixed amount of CPU time
+        const double seconds = argc > 2 ? std::atof(argv[2]) : 1.0;
+        while (processCpuSeconds() < seconds) {
+        }
+        std::printf("worked %.2f s\n", processCpuSeconds());
     } else if (mode == "read") {
         for (int i = 2; i < argc; ++i) {
             std::FILE* file = std::fopen(argv[i], "rb");

@@ -1,6 +1,6 @@
 """The supervisor: the first process of every sandboxed run (sandbox.py starts it).
 
-    python3 -I -S sandbox_supervisor.py STATUS_FD LIMITS SCOPE PROGRAM [ARGS...]
+    python3 -I -S sandbox_supervisor.py STATUS_FD GATE_FD LIMITS SCOPE PROGRAM [ARGS...]
 
 It forks PROGRAM with LIMITS set ("resource:soft:hard,..."), and writes to STATUS_FD how
 PROGRAM ended ("exit 0", "exit -11" for SIGSEGV): bwrap's own exit status cannot tell
@@ -11,7 +11,12 @@ grader's death) kills the program and then the rest. With STATUS_FD -1 and no li
 stands around bwrap, reaping what bwrap leaves behind (its namespace's init outlives the
 bwrap process, and the machine's own init may never reap it).
 
-SCOPE says how the rest is killed: "children" walks /proc for its children; "user" first
+GATE_FD (-1: none) is a pipe it reads one byte from before it forks: the grader moves it into
+the run's cgroup first (sandbox_cgroup.py), so that everything the program starts is born there.
+
+SCOPE says how the rest is killed: "group": the grader kills the run's cgroup once this
+process has ended, so it only kills its children once and goes; "children" walks /proc for its
+children until none is left; "user" first
 sends SIGKILL to every process its user may signal in its pid namespace (kill(-1)), which a
 fork bomb cannot outrun, as a /proc walk under load once could not for minutes. sandbox.py
 gives "user" only where that is the sandbox's own: inside bwrap's pid namespace, or as the
@@ -28,10 +33,16 @@ PR_SET_PDEATHSIG, PR_SET_CHILD_SUBREAPER = 1, 36
 
 
 def main():
-    status_fd, limits, scope, argv = int(sys.argv[1]), sys.argv[2], sys.argv[3], sys.argv[4:]
+    status_fd, gate_fd, limits, scope = int(sys.argv[1]), int(sys.argv[2]), sys.argv[3], sys.argv[4]
+    argv = sys.argv[5:]
     everything_of_this_user = scope == "user" and os.geteuid() != 0
     if status_fd >= 0:
         os.set_inheritable(status_fd, False)  # the program must not forge the report
+    if gate_fd >= 0:
+        opened = os.read(gate_fd, 1)  # the grader has put us in the run's cgroup
+        os.close(gate_fd)
+        if not opened:
+            sys.exit(125)  # the grader went away before it let us start
 
     def say(text):
         if status_fd >= 0:
@@ -69,7 +80,7 @@ def main():
         if done == program:
             say(f"exit {os.waitstatus_to_exitcode(status)}")
             break
-    kill_all_children(everything_of_this_user)
+    kill_all_children(everything_of_this_user, once=scope == "group")
     import resource  # bwrap's exit status carries no usage of the tree: report it here
     usage = resource.getrusage(resource.RUSAGE_CHILDREN)
     say(f"usage {usage.ru_utime + usage.ru_stime:f} {usage.ru_maxrss}")
@@ -109,8 +120,9 @@ def children():
     return found
 
 
-def kill_all_children(everything_of_this_user: bool = False):
-    """SIGKILL every child until none is left; their children come to us as they die."""
+def kill_all_children(everything_of_this_user: bool = False, once: bool = False):
+    """SIGKILL every child until none is left; their children come to us as they die.
+    `once`: one round, what is left the cgroup's kill ends."""
     if everything_of_this_user:
         for _ in range(1000):  # each call reaches all at once; new children of the dying are few
             try:
@@ -132,6 +144,8 @@ def kill_all_children(everything_of_this_user: bool = False):
             while done:
                 done, _ = os.waitpid(-1, os.WNOHANG)
         except ChildProcessError:
+            return
+        if once:
             return
         if not kids:
             time.sleep(0.01)

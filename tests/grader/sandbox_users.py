@@ -8,9 +8,10 @@ after a run hits that submission only. The slot locks (flock) hold across grader
 too (--jobs, several graders on one machine), and die with the process that held them.
 That holds on one machine's /run only: a grading in a chroot or container that shares the
 process table has slots and users of its own, often with the same uid. So processes are
-killed by uid in the user mode alone (where nothing else finds them, and the README says
-so); under bubblewrap a sandbox's processes are in its own pid namespace, which the kernel
-empties when the sandbox ends, and no other grading's processes are touched.
+never found by uid where something else finds them: under bubblewrap a sandbox's processes
+are in its own pid namespace, which the kernel empties when the sandbox ends, and in the user
+mode each run has a cgroup (sandbox_cgroup.py). Only a user mode without cgroups (a container
+whose cgroups are read-only) kills by uid, and says so in its isolation line.
 """
 from __future__ import annotations
 
@@ -43,10 +44,14 @@ class Slot:
     uid: int
     gid: int
     lock_fd: int
-    # Whether the slot's processes are found by uid: set in the user mode only. A bubblewrap
-    # sandbox's processes live in its own pid namespace and die with it, and a uid is not
-    # this grading's alone (a chroot's or container's useradd may give another grading the
-    # same one: killing by it once ended a neighbour's builds and renders).
+    # Set in the user mode, where the slot's files in /tmp, /var/tmp and /dev/shm are its own
+    # to delete (under bubblewrap those are private).
+    user_mode: bool = False
+    # Whether the slot's processes are found by uid: in the user mode only, where no cgroup
+    # per run can be made (sandbox_cgroup.py). A bubblewrap sandbox's processes live in its
+    # own pid namespace and die with it, and a uid is not this grading's alone (a chroot's or
+    # container's useradd may give another grading the same one: killing by it once ended a
+    # neighbour's builds and renders).
     kill_by_uid: bool = False
 
 
@@ -217,13 +222,16 @@ def reachable_folder(preferred: Path, prefix: str) -> Path:
 
 
 def clear_leftovers(slot: Slot) -> None:
-    """In the user mode: what a crashed grader's run of this user left behind."""
+    """In the user mode: what a crashed grader's run of this user left behind (its processes
+    are found by uid only where there are no run cgroups; else the stale groups hold them)."""
     if slot.kill_by_uid:
         kill_user(slot.uid)
+    if slot.user_mode:
         remove_user_temporaries(slot.uid)
 
 
 def release_slot(slot: Slot) -> None:
-    """Kill what the slot's user still runs (user mode), delete its temporaries, free the slot."""
+    """Kill what the slot's user still runs (user mode without cgroups), delete its
+    temporaries (user mode), free the slot."""
     clear_leftovers(slot)
     os.close(slot.lock_fd)

@@ -105,8 +105,10 @@ class _Stream:
 class Watch:
     """Reads a running sandbox's output, enforces wall time and output size, reaps it."""
 
-    def __init__(self, process: subprocess.Popen, limits, writable: list):
-        self.process, self.limits, self.writable = process, limits, writable
+    def __init__(self, process: subprocess.Popen, limits, writable: list, on_exit=None):
+        # on_exit: called once the supervisor has ended (the run's cgroup is killed then, so
+        # that an escaped process holding the pipes is not waited for).
+        self.process, self.limits, self.writable, self.on_exit = process, limits, writable, on_exit
         self.streams = {process.stdout.fileno(): _Stream(), process.stderr.fileno(): _Stream()}
         self.budget = limits.output_bytes
         self.printed = 0
@@ -153,6 +155,8 @@ class Watch:
                 exited = self._reap()
                 if exited:
                     drain_until = now + 1.0
+                    if self.on_exit:
+                        self.on_exit()
                 elif now > deadline:
                     self.stop(f"wall time {self.limits.wall_seconds:g} s")
                 elif now > next_disk_check:

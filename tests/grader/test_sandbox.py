@@ -15,6 +15,7 @@ import socket
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import unittest
 import uuid
@@ -28,6 +29,7 @@ from sandbox import GraderInterrupted, Limits, Mount, RunResult, Sandbox, Sandbo
 from private_paths import private_paths  # noqa: E402
 from sandbox_users import reachable_folder  # noqa: E402
 import sandbox as sandbox_module  # noqa: E402
+import sandbox_cgroup  # noqa: E402
 import sandbox_users  # noqa: E402
 
 WORK = None  # --work: the build tree's folder for these tests (a test writes only there, or
@@ -193,6 +195,50 @@ class ModeTests:
         self.assertIn("processes 16", result.limits_hit)  # "fork: Resource temporarily unavailable"
         self.assertNoSurvivors(token)
 
+    def test_a_busy_neighbour_takes_no_more_than_one_run_s_share_of_the_cpu(self):
+        # A submission whose children each start a session of their own once took most of the
+        # CPU from the gradings beside it (their renders ran past their limits). With a cgroup
+        # per run the kernel shares the CPU by run: a correct neighbour's fixed work of 0.5
+        # CPU-seconds takes about 1 s of wall time here beside 40 busy processes, and about
+        # 10 s without (2 cores); 4 s leaves room for the rest of a loaded machine.
+        if "CPU shared equally" not in self.sandbox.isolation:
+            self.skipTest(f"the CPU is not shared by run here: {self.sandbox.isolation}")
+        token = uuid.uuid4().hex  # two runs at once (in one sandbox here: each run has its own group)
+        busy = threading.Thread(target=self.run_program, args=("busy-children", token, 40),
+                                kwargs={"limits": Limits(wall_seconds=8, processes=64)})
+        busy.start()
+        try:
+            time.sleep(1.5)  # its children are spinning
+            self.assertGreaterEqual(len(survivors(token)), 40)
+            start = time.monotonic()
+            work = self.run_program("cpu-work", 0.5)
+            seconds = time.monotonic() - start
+        finally:
+            busy.join()
+        self.assertEqual(work.returncode, 0, work.describe())
+        self.assertLess(seconds, 4.0, f"0.5 CPU-seconds of work took {seconds:.1f} s beside 40 busy processes")
+        self.assertNoSurvivors(token)
+
+    def test_ending_a_run_kills_nothing_outside_it_with_the_same_uid(self):
+        # Another grading (a chroot's or container's) may run as the same uid: a bubblewrap
+        # sandbox's processes are its pid namespace's, a run's are its cgroup's, and only
+        # those die with it.
+        slot = getattr(self.sandbox, "_slot", None)
+        if slot is None:
+            self.skipTest("no sandbox user here (the grader is not root)")
+        if slot.kill_by_uid:
+            self.skipTest(f"this machine gives no cgroup per run: {self.sandbox.isolation}")
+        token = uuid.uuid4().hex
+        neighbour = subprocess.Popen([sandbox_module._python(), "-c", "import time; time.sleep(120)", token],
+                                     user=slot.uid, group=slot.gid, extra_groups=[], cwd="/")
+        self.addCleanup(neighbour.wait)
+        self.addCleanup(neighbour.kill)
+        result = self.run_program("orphan", token)  # its own orphan must still die
+        self.assertEqual(result.returncode, 0)
+        time.sleep(0.2)
+        self.assertIsNone(neighbour.poll(), "the run's end killed a process of the same uid outside it")
+        self.assertEqual(survivors(token), [neighbour.pid])
+
     # -- what it may see and touch ----------------------------------------------------------
     def test_a_protected_file_cannot_be_read(self):
         if self.mode == "none" or not ROOT:
@@ -284,23 +330,6 @@ class BubblewrapTests(ModeTests, unittest.TestCase):
         self.assertIn("case.exr: not readable", result.stdout)
         self.assertIn("sandbox.py: not readable", result.stdout)  # the repository is not mounted
 
-    def test_ending_a_run_kills_nothing_outside_it_with_the_same_uid(self):
-        # Another grading (a chroot's or container's) may run as the same uid: a bubblewrap
-        # sandbox's processes are its pid namespace's, and only those die with it.
-        slot = getattr(self.sandbox, "_slot", None)
-        if slot is None:
-            self.skipTest("no sandbox user here (the grader is not root)")
-        token = uuid.uuid4().hex
-        neighbour = subprocess.Popen([sandbox_module._python(), "-c", "import time; time.sleep(120)", token],
-                                     user=slot.uid, group=slot.gid, extra_groups=[], cwd="/")
-        self.addCleanup(neighbour.wait)
-        self.addCleanup(neighbour.kill)
-        result = self.run_program("orphan", token)  # its own orphan must still die
-        self.assertEqual(result.returncode, 0)
-        time.sleep(0.2)
-        self.assertIsNone(neighbour.poll(), "the run's end killed a process of the same uid outside it")
-        self.assertEqual(survivors(token), [neighbour.pid])
-
     def test_cmake_ninja_and_python_work_inside(self):
         project = self.scratch / "project"
         project.mkdir(exist_ok=True)
@@ -321,6 +350,36 @@ class UserTests(ModeTests, unittest.TestCase):
 
 class LimitsOnlyTests(ModeTests, unittest.TestCase):
     mode = "none"
+
+
+class CgroupTests(unittest.TestCase):
+    """sandbox_cgroup.py: where a run's group is made, and what a crashed grader leaves."""
+
+    def test_a_cgroup_path_is_placed_under_the_mount_of_its_hierarchy(self):
+        below = sandbox_cgroup._below
+        self.assertEqual(below("/sys/fs/cgroup", "/", "/user.slice/a.scope"), Path("/sys/fs/cgroup/user.slice/a.scope"))
+        self.assertEqual(below("/sys/fs/cgroup", "/", "/"), Path("/sys/fs/cgroup"))
+        self.assertEqual(below("/c", "/docker/x", "/docker/x/y"), Path("/c/y"))  # a container's own subtree
+        self.assertIsNone(below("/c", "/docker/x", "/docker/other"))
+
+    def test_the_groups_of_a_grader_that_died_are_emptied_and_removed(self):
+        groups = sandbox_cgroup.RunGroups()
+        if not groups.usable():
+            self.skipTest(f"no cgroup per run here: {groups.why_not}")
+        parent = groups.folder.parent
+        dead = subprocess.Popen(["true"])
+        dead.wait()  # its pid names the folder of a grader that is gone
+        stale = parent / f"caustic-sandbox-{dead.pid}"
+        (stale / "run-0").mkdir(parents=True)
+        token = uuid.uuid4().hex
+        left = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(120)", token])
+        self.addCleanup(left.wait)
+        self.addCleanup(left.kill)
+        (stale / "run-0" / "cgroup.procs").write_text(str(left.pid))
+        sandbox_cgroup._remove_stale(parent)  # what the next grader's first group does
+        self.assertEqual(left.wait(timeout=10), -9)
+        self.assertFalse(stale.exists())
+        groups.remove()
 
 
 class DescribeTests(unittest.TestCase):
