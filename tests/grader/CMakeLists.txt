@@ -63,6 +63,13 @@ if(CAUSTIC_GRADER_BATCH)
     COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/test_hostile_batch.py"
             --build "${CMAKE_BINARY_DIR}" --work "${CMAKE_CURRENT_BINARY_DIR}/hostile" --jobs 2)
   set_tests_properties("${name}" PROPERTIES LABELS "grader-batch" TIMEOUT 7200)
+  # Three graders at once (two in the user mode, a batch of two), one submission hostile:
+  # the correct ones must score as alone (about 8 minutes on 2 cores).
+  set(name "grader: gradings at once beside a busy hostile one each score as alone")
+  add_test(NAME "${name}"
+    COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/test_concurrent_gradings.py"
+            --build "${CMAKE_BINARY_DIR}" --work "${CMAKE_CURRENT_BINARY_DIR}/concurrent")
+  set_tests_properties("${name}" PROPERTIES LABELS "grader-batch" SKIP_RETURN_CODE 77 TIMEOUT 3600)
 endif()
 # ---- end of the sandbox's block ----------------------------------------------------------
 
