@@ -101,7 +101,8 @@ def main(argv=None) -> int:
         def compare_image(image: pathlib.Path, folder: pathlib.Path, first):
             return evaluate.run_compare(str(compare), stats, exr, image, case.render.units, manifest.case_alpha(),
                                         threshold_scale(entry), folder,
-                                        confirm=(first, manifest.confirm_alpha) if first else None)
+                                        confirm=(first, manifest.confirm_alpha) if first else None,
+                                        replay_floor=manifest.replay_floor)
 
         # The grader's own steps (casework/evaluate.py): a rejected case is rendered again
         # with fresh seeds and fails only if the second render confirms the first.

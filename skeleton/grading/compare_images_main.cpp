@@ -4,9 +4,11 @@
 //       The reference's block and region statistics from one image (path tracing: its
 //       per-pixel variances) or from several independent images (photon passes).
 //   compare-images test --reference REF.json --units N --image SUB.exr --out DIR --alpha A
-//                       [--alpha A] [--threshold-scale S] [--reference-image REF.exr]
+//                       [--threshold-scale S] [--reference-image REF.exr] [--replay-floor F]
 //       Tests a render of N units against the reference: DIR/comparison.json (the verdict)
-//       and pictures. Exit 0 when the comparison was made, whatever it found.
+//       and pictures. Exit 0 when the comparison was made, whatever it found. With
+//       --replay-floor F (the manifest's replayFloor), an image whose block tests' mean z^2 is
+//       below F is "too close": a copy of the reference's mean image, not a render.
 //       With --confirm FIRST.json [--confirm-alpha A]: SUB.exr is a second, independent
 //       render of a case whose first comparison (FIRST.json) rejected; comparison.json gets
 //       a "confirmation" section: the first's rejected tests, tested again one-sided on this
@@ -92,13 +94,16 @@ int test(int argc, char** argv)
         "units", po::value(&settings.submissionUnits)->required())("image", po::value(&imagePath)->required())(
         "out", po::value(&outDir)->required())("alpha", po::value(&settings.familyAlpha)->required())(
         "threshold-scale", po::value(&settings.thresholdScale))("reference-image", po::value(&referenceImagePath))(
-        "confirm", po::value(&confirmPath))("confirm-alpha", po::value(&confirmAlpha));
+        "confirm", po::value(&confirmPath))("confirm-alpha", po::value(&confirmAlpha))(
+        "replay-floor", po::value(&settings.replayFloor));
     parse(argc, argv, options, {});
     if (!(settings.familyAlpha > 0 && settings.familyAlpha < 1)) throw std::runtime_error("--alpha must be in (0, 1)");
     if (!confirmPath.empty() && !(confirmAlpha > 0 && confirmAlpha < 1))
         throw std::runtime_error("--confirm needs --confirm-alpha in (0, 1)");
     if (!(settings.submissionUnits >= 1)) throw std::runtime_error("--units must be at least 1");
     if (!(settings.thresholdScale >= 1)) throw std::runtime_error("--threshold-scale must be at least 1");
+    if (!(settings.replayFloor >= 0 && settings.replayFloor < 1))
+        throw std::runtime_error("--replay-floor must be in [0, 1)");
 
     const ReferenceStatistics referenceStats = referenceFromJson(readJsonFile(referencePath));
     const std::filesystem::path out(outDir);
@@ -145,6 +150,10 @@ int test(int argc, char** argv)
     writeJsonFile(out / "comparison.json", verdict);
     std::printf("%s: %d of %d tests rejected at |z| > %.2f\n", comparison.passed() ? "passed" : "FAILED",
                 comparison.rejectedCount, comparison.testCount, comparison.criticalZ);
+    if (comparison.tooClose)
+        std::printf("too close: mean z^2 over %d block tests is %.3g, below %.3g: a copy of the reference, not a "
+                    "render\n",
+                    comparison.closenessTests, comparison.meanSquaredBlockZ, settings.replayFloor);
     return 0;
 }
 
@@ -225,7 +234,7 @@ int main(int argc, char** argv)
     const std::string usage =
         "usage: compare-images reference --layout L.json --units N --out REF.json [--mean-out M.exr] IMAGE.exr...\n"
         "       compare-images test --reference REF.json --units N --image SUB.exr --out DIR --alpha A\n"
-        "                           [--threshold-scale S] [--reference-image REF.exr]\n"
+        "                           [--threshold-scale S] [--reference-image REF.exr] [--replay-floor F]\n"
         "                           [--confirm FIRST.json --confirm-alpha A]\n"
         "       compare-images diff A.exr B.exr [--block 16] [--alpha 0.01] [--out DIR]\n";
     if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {

@@ -224,9 +224,16 @@ Comparison compareWithReference(const ReferenceStatistics& reference, const Chan
             }
             test.rejected = std::abs(test.z) > result.criticalZ;
             result.rejectedCount += test.rejected;
+            if (reference.areas[a].kind == "block" && test.standardError > 0.0) {
+                result.meanSquaredBlockZ += test.z * test.z;
+                ++result.closenessTests;
+            }
             result.tests.push_back(test);
         }
     }
+    if (result.closenessTests > 0) result.meanSquaredBlockZ /= result.closenessTests;
+    result.tooClose = settings.replayFloor > 0 && result.closenessTests > 0 &&
+                      result.meanSquaredBlockZ < settings.replayFloor;
     return result;
 }
 

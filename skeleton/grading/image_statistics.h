@@ -92,6 +92,9 @@ struct ComparisonSettings {
     double submissionUnits = 1;  // spp (path) or passes (photon) the submission was asked for
     double familyAlpha = 0;  // false-failure rate of the whole comparison: the manifest's, never a default
     double thresholdScale = 1;  // calibration: >1 where the reference's own renders showed heavier tails
+    // Below this mean of z^2 over the block tests an image is closer to the reference than its
+    // own noise allows: a copy of the reference's mean image, not a render (0: not checked).
+    double replayFloor = 0;
 };
 
 struct Comparison {
@@ -99,7 +102,14 @@ struct Comparison {
     int testCount = 0;
     double criticalZ = 0;  // |z| beyond this rejects
     int rejectedCount = 0;
-    bool passed() const { return rejectedCount == 0; }
+    // A render of n units differs from the reference by its own noise: over the blocks, z^2
+    // averages about 1 (more with heavy tails). A copy of the reference's mean image differs
+    // by nothing, z^2 about 0. Blocks only (they tile the image once), and only the tests with
+    // noise (a noiseless area's z is 0 or infinite, for a copy and a render alike).
+    double meanSquaredBlockZ = 0;
+    int closenessTests = 0;
+    bool tooClose = false;
+    bool passed() const { return rejectedCount == 0 && !tooClose; }
 };
 
 // The Sidak-corrected two-sided threshold for `tests` tests at family-wise `alpha`, from

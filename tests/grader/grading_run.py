@@ -107,7 +107,8 @@ def _case_steps(toolchain: dict, manifest, case, lock: dict, program: pathlib.Pa
     def compare(image: pathlib.Path, folder: pathlib.Path, first: pathlib.Path | None) -> dict:
         return evaluate.run_compare(toolchain["compareImages"], stats, exr, image, case.render.units,
                                     manifest.case_alpha(), scale, folder,
-                                    confirm=(first, manifest.confirm_alpha) if first else None)
+                                    confirm=(first, manifest.confirm_alpha) if first else None,
+                                    replay_floor=manifest.replay_floor)
 
     return render, compare
 
@@ -277,6 +278,7 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
                 entry = unit_tests.grade_task(program, case, tests, seed, scratch / "runs" / case.id,
                                               manifest.directory / "scenes", arguments.isolation, note, hide)
             entry["extra_data"]["seconds"] = round(time.monotonic() - case_start, 2)
+            unit_tests.withhold_without_an_image(entry, case.task, cases_done)
             results.add(entry["name"], entry["score"], entry["max_score"], entry["passed"], entry["output"],
                         entry["visibility"], entry["extra_data"])
             save()

@@ -119,6 +119,38 @@ class ConfirmationTests(unittest.TestCase):
         self.assertEqual(verdict.kind, "not implemented")
         self.assertEqual(len(steps.seeds), 1)
 
+    def test_a_copy_of_the_reference_scores_0_and_is_never_rendered_twice(self):
+        copy = comparison([])
+        copy.update(passed=False, tooClose=True, meanSquaredBlockZ=3e-13, closenessTests=192, replayFloor=0.1)
+        steps = Steps([copy])
+        verdict, _ = self.judge(steps)
+        self.assertFalse(verdict.passed)
+        self.assertEqual(verdict.kind, "too close")
+        self.assertIn("copy of the reference image", verdict.summary)
+        self.assertIn("3e-13 over 192 block tests", verdict.summary)
+        self.assertEqual(len(steps.seeds), 1)
+
+    def test_a_task_s_unit_test_points_need_one_of_its_own_visible_image_cases_passed(self):
+        sys.path.insert(0, str(ROOT / "tests" / "grader"))
+        import unit_tests
+
+        def entry(score=1.0):
+            return {"score": score, "passed": score == 1.0, "output": "passed: all 3 unit tests of A2.6",
+                    "extra_data": {}}
+        cases = {c.id: c for c in self.manifest.cases}
+        own, end_to_end = cases["A2.6-cornell-spheres"], cases["A2-end-to-end"]
+        forged = entry()  # a stub (or a replay) with a report that says all passed
+        unit_tests.withhold_without_an_image(forged, "A2.6", {own.id: (own, "not implemented"),
+                                                              end_to_end.id: (end_to_end, "passed")})
+        self.assertEqual((forged["score"], forged["passed"], forged["extra_data"]["withheld"]), (0.0, False, 1.0))
+        self.assertIn("none did (A2.6-cornell-spheres: not implemented)", forged["output"])
+        kept = entry()
+        unit_tests.withhold_without_an_image(kept, "A2.6", {own.id: (own, "passed")})
+        self.assertEqual(kept["score"], 1.0)
+        alone = entry()  # none of the task's image cases graded in this run (--cases): nothing to go by
+        unit_tests.withhold_without_an_image(alone, "A2.6", {end_to_end.id: (end_to_end, "wrong")})
+        self.assertEqual(alone["score"], 1.0)
+
     def test_the_second_seed_is_fresh_fixed_and_not_a_reference_seed(self):
         for grading_seed in (1, 7, 1000102):
             first = self.manifest.case_seed(grading_seed, self.case)

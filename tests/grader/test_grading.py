@@ -94,6 +94,14 @@ class ReferenceTests(unittest.TestCase):
             graders = json.loads((out / "cases" / case_dir.name / "comparison.json").read_text())
             self.assertEqual(mine["z"], graders["z"], f"{case_dir.name}: the self-check and the grader disagree")
             self.assertEqual(mine["passed"], graders["passed"])
+            # Both look for copies of the reference at the manifest's floor, and a render is far above it.
+            for comparison in (mine, graders):
+                self.assertEqual(comparison["replayFloor"], manifest_floor(), case_dir.name)
+                self.assertGreater(comparison["meanSquaredBlockZ"], comparison["replayFloor"], case_dir.name)
+
+
+def manifest_floor() -> float:
+    return json.loads((ROOT / "assignments" / "monte-carlo" / "grading.json").read_text())["replayFloor"]
 
 
 def unit_cases(document: dict) -> dict:

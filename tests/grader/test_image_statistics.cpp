@@ -170,3 +170,37 @@ TEST_CASE("grader statistics: with Gaussian noise of the stated variance, the te
     INFO("rejected " << rejected << " of " << trials << ", expected " << expected);
     CHECK(std::abs(rejected - expected) < 5 * sigma);
 }
+
+TEST_CASE("grader statistics: a copy of the reference is too close; a render with the stated noise is not")
+{
+    // 64x64, 8x8 blocks: 64 blocks x 3 channels. The reference's mean image itself gives
+    // z = 0 in every block (mean z^2 0); noise of the stated variance gives mean z^2 near 1
+    // (chi-square with 192 degrees of freedom over 192: below 0.5 about once in 1e9).
+    const ComparisonLayout layout{64, 64, 8, {}};
+    const double unitVariance = 0.04, units = 16;
+    const ReferenceStatistics reference =
+        referenceStatistics(layout, {flatImage(64, 64, 2.0f, float(unitVariance / 1e6))}, 1e6);
+    ComparisonSettings settings;
+    settings.submissionUnits = units;
+    settings.familyAlpha = 0.001;
+    settings.replayFloor = 0.1;
+    const Comparison copy = compareWithReference(reference, flatImage(64, 64, 2.0f, 0.0f), settings);
+    CHECK(copy.closenessTests == 64 * 3);
+    CHECK(copy.meanSquaredBlockZ == Approx(0.0).margin(1e-9));
+    CHECK(copy.rejectedCount == 0);
+    CHECK(copy.tooClose);
+    CHECK_FALSE(copy.passed());
+    std::mt19937_64 generator(20261218);
+    std::normal_distribution<double> noise(0.0, std::sqrt(unitVariance / units));
+    ChannelImage render = flatImage(64, 64, 2.0f, 0.0f);
+    for (const char* name : {"R", "G", "B"})
+        for (float& value : render.channels[name]) value = float(2.0 + noise(generator));
+    const Comparison rendered = compareWithReference(reference, render, settings);
+    INFO("mean z^2 of a render with the stated noise: " << rendered.meanSquaredBlockZ);
+    CHECK(rendered.meanSquaredBlockZ > 0.5);
+    CHECK(rendered.meanSquaredBlockZ < 1.5);
+    CHECK_FALSE(rendered.tooClose);
+    // Without a floor nothing is looked for.
+    settings.replayFloor = 0;
+    CHECK_FALSE(compareWithReference(reference, flatImage(64, 64, 2.0f, 0.0f), settings).tooClose);
+}

@@ -257,6 +257,27 @@ def grade_task(program: pathlib.Path, case: UnitCase, tests: list, grading_seed:
             "visibility": case.visibility, "extra_data": extra}
 
 
+def withhold_without_an_image(entry: dict, task: str, cases_done: dict) -> None:
+    """A task's unit-test points count only where one of its own visible image cases passed.
+
+    These verdicts come from the submission's process, which can forge them (a Catch2 report
+    written by the program itself); an image case's verdict comes from the grader's. So a task
+    left as a stub, or whose images are copies of the reference, earns nothing here whatever
+    its tests report. Visible cases only: a hidden case's outcome must not show in a visible
+    score. `cases_done`: case id -> (case, verdict kind), the image cases graded in this run
+    (a task none of whose own cases was graded, e.g. under --cases, keeps its points)."""
+    own = [(case, kind) for case, kind in cases_done.values() if tuple(case.tasks) == (task,)
+           and case.visibility == "visible"]
+    if not own or any(kind == "passed" for _, kind in own) or entry["score"] == 0:
+        return
+    entry["extra_data"]["withheld"] = entry["score"]
+    entry["score"] = 0.0
+    entry["passed"] = False
+    entry["output"] += (f"\nNo points: unit tests count only where one of {task}'s own image cases passes, and none "
+                        f"did ({', '.join(f'{case.id}: {kind}' for case, kind in own)}). A test inside your program "
+                        f"can be made to report success; an image the grader compares cannot.")
+
+
 def failed_task(case: UnitCase, total: int, reason: str, kind: str = "not built") -> dict:
     """The case of a task whose unit tests could not be built or run (or were not run: `kind`)."""
     return {"name": title(case.task, 0, total), "score": 0.0, "max_score": case.points, "passed": False,

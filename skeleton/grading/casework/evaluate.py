@@ -19,7 +19,7 @@ STATUS_PASSED, STATUS_FAILED = "passed", "failed"
 @dataclasses.dataclass
 class Verdict:
     passed: bool
-    kind: str  # "passed", "wrong", "not implemented", "refused", "crashed", "not built"
+    kind: str  # "passed", "wrong", "too close", "not implemented", "refused", "crashed", "not built"
     summary: str  # one line
     details: list  # more lines
     statistics: dict  # for extra_data: threshold, counts, regions, worst tests
@@ -45,12 +45,13 @@ def not_implemented_tasks(header: dict) -> list[str]:
 
 def run_compare(compare_images: str, stats: pathlib.Path, reference_exr: pathlib.Path, image: pathlib.Path,
                 units: int, alpha: float, scale: float, out: pathlib.Path, *,
-                confirm: tuple[pathlib.Path, float] | None = None) -> dict:
+                confirm: tuple[pathlib.Path, float] | None = None, replay_floor: float = 0.0) -> dict:
     """The grader's own comparison (never the submission's process). `confirm`: (the first
-    render's comparison.json, confirmAlpha) when `image` is a case's second render."""
+    render's comparison.json, confirmAlpha) when `image` is a case's second render;
+    `replay_floor`: the manifest's replayFloor."""
     argv = [compare_images, "test", "--reference", str(stats), "--units", str(units), "--image", str(image),
             "--out", str(out), "--alpha", repr(alpha), "--threshold-scale", repr(scale),
-            "--reference-image", str(reference_exr)]
+            "--reference-image", str(reference_exr), "--replay-floor", repr(replay_floor)]
     if confirm:
         argv += ["--confirm", str(confirm[0]), "--confirm-alpha", repr(confirm[1])]
     try:
@@ -90,7 +91,8 @@ def judge(comparison: dict, tasks: tuple, expected_spp: float) -> Verdict:
     header = comparison.get("header", {})
     missing = [t for t in not_implemented_tasks(header) if t in tasks]
     statistics = {key: comparison.get(key) for key in ("tests", "rejectedCount", "criticalZ", "familyAlpha",
-                                                       "thresholdScale", "submissionUnits")}
+                                                       "thresholdScale", "submissionUnits", "meanSquaredBlockZ",
+                                                       "closenessTests")}
     statistics["regions"] = comparison.get("regions", [])
     statistics["worst"] = comparison.get("worst", [])[:5]
     statistics["header"] = {k: header[k] for k in ("badSamples", "notImplemented", "spp", "buildId", "seed")
@@ -108,6 +110,14 @@ def judge(comparison: dict, tasks: tuple, expected_spp: float) -> Verdict:
     if "spp" in header and abs(float(header["spp"]) - expected_spp) > 0.5:
         return Verdict(False, "refused", f"the image says it has {header['spp']:g} samples per pixel; the grader "
                        f"asked for {expected_spp:g}", [], statistics)
+    if comparison.get("tooClose"):
+        return Verdict(False, "too close",
+                       f"FAILED: your image is closer to the reference than a render's own noise allows (mean z^2 "
+                       f"{comparison['meanSquaredBlockZ']:.3g} over {comparison['closenessTests']} block tests, below "
+                       f"the floor {comparison['replayFloor']:g}; a render gives about 1): it is a copy of the "
+                       f"reference image, not a render, and scores 0",
+                       ["A render of your own code differs from the reference by its own noise; writing the "
+                        "shipped reference (or an image made from it) instead is not a solution."], statistics)
     details = []
     bad = float(header.get("badSamples", 0) or 0)
     if bad > 0:

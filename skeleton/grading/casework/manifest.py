@@ -103,6 +103,9 @@ class Manifest:
     # The bound on one submission's whole grading (build, renders, unit tests), in seconds:
     # defaults.gradingTimeLimitSeconds; None when the manifest sets none (grade --time-limit).
     grading_time_limit: float | None = None
+    # Below this mean z^2 over its block tests an image is a copy of the reference, not a
+    # render (image_statistics.h, Comparison::tooClose): it scores 0. 0: not checked.
+    replay_floor: float = 0.0
 
     @property
     def directory(self) -> pathlib.Path:
@@ -144,8 +147,8 @@ def _require(condition: bool, file: pathlib.Path, message: str):
 
 # The keys each level of a manifest may hold ("comment" anywhere): a misspelt key is refused
 # with its name, never read as its default ("familyAlfa": 0.5 would otherwise grade at 0.001).
-TOP_KEYS = {"assignment", "comment", "familyAlpha", "confirmAlpha", "confirmComment", "include", "references",
-            "unitTests", "defaults", "renders", "testCases"}
+TOP_KEYS = {"assignment", "comment", "familyAlpha", "confirmAlpha", "confirmComment", "replayFloor",
+            "replayComment", "include", "references", "unitTests", "defaults", "renders", "testCases"}
 INCLUDED_KEYS = {"comment", "renders", "testCases"}
 DEFAULT_KEYS = {"width", "height", "blockSize", "timeLimitSeconds", "gradingTimeLimitSeconds"}
 REFERENCE_KEYS = {"path": {"spp"}, "photon": {"passes"}, "calibrationRenders": None}
@@ -252,9 +255,12 @@ def load(assignment_dir: pathlib.Path, *, include_hidden: bool = True) -> Manife
     _require(isinstance(alpha, (int, float)) and 0 < alpha < 1, file, "familyAlpha must be given, in (0, 1)")
     _require(isinstance(confirm_alpha, (int, float)) and 0 < confirm_alpha < 1, file,
              "confirmAlpha must be given, in (0, 1)")
+    replay_floor = data.get("replayFloor", 0.0)
+    _require(isinstance(replay_floor, (int, float)) and 0 <= replay_floor < 1, file,
+             "replayFloor must be in [0, 1) (0: copies of the reference are not looked for)")
     grading_time_limit = defaults.get("gradingTimeLimitSeconds")
     _require(grading_time_limit is None or (isinstance(grading_time_limit, (int, float)) and grading_time_limit > 0),
              file, "defaults.gradingTimeLimitSeconds must be a positive number of seconds")
     return Manifest(file, data.get("assignment", file.parent.name), alpha, int(references.get("path", {}).get("spp", 16384)),
                     int(references.get("photon", {}).get("passes", 128)), int(references.get("calibrationRenders", 16)),
-                    renders, tuple(cases), hidden_dir, float(confirm_alpha), grading_time_limit)
+                    renders, tuple(cases), hidden_dir, float(confirm_alpha), grading_time_limit, float(replay_floor))
