@@ -4,11 +4,13 @@
 //   sandbox_misbehave hello | exit N | segfault | abort | throw | spin | sleep | ignore-term
 //   sandbox_misbehave allocate | flood | big-file PATH | many-files | fork-bomb TOKEN | orphan TOKEN [stay]
 //   sandbox_misbehave read PATH... | write PATH... | connect PORT
-//   sandbox_misbehave busy-children TOKEN N | cpu-work SECONDS
+//   sandbox_misbehave busy-children TOKEN N | cpu-work SECONDS | leave-ipc-and-lock NAME
 //
 // TOKEN only marks the processes' command lines, so that the test can look for survivors.
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <sys/ipc.h>
+#include <sys/shm.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -127,6 +129,11 @@ int main(int argc, char** argv)
         while (processCpuSeconds() < seconds) {
         }
         std::printf("worked %.2f s\n", processCpuSeconds());
+    } else if (mode == "leave-ipc-and-lock") {  // what outlives every process of a run
+        const int segment = shmget(IPC_PRIVATE, 4096, IPC_CREAT | 0600);
+        std::FILE* lock = std::fopen(("/run/lock/" + std::string(argc > 2 ? argv[2] : "left")).c_str(), "w");
+        std::printf("segment %d, lock file %s\n", segment, lock ? "written" : "not written");
+        if (lock) std::fclose(lock);
     } else if (mode == "read") {
         for (int i = 2; i < argc; ++i) {
             std::FILE* file = std::fopen(argv[i], "rb");

@@ -157,7 +157,11 @@ def kill_user(uid: int) -> None:
 
 
 def remove_user_temporaries(uid: int) -> None:
-    for directory in ("/tmp", "/var/tmp", "/dev/shm"):
+    """What the user left where every user may write: files in the temporary and lock
+    folders, and System V shared memory, semaphores and message queues (they outlive every
+    process; under bubblewrap its IPC namespace takes them)."""
+    remove_user_ipc(uid)
+    for directory in ("/tmp", "/var/tmp", "/dev/shm", "/run/lock"):
         try:
             entries = list(os.scandir(directory))
         except OSError:
@@ -171,6 +175,27 @@ def remove_user_temporaries(uid: int) -> None:
                 else:
                     os.unlink(entry.path)
             except OSError:
+                pass
+
+
+_IPC = {"shm": ("shmid", "-m"), "sem": ("semid", "-s"), "msg": ("msqid", "-q")}
+
+
+def remove_user_ipc(uid: int) -> None:
+    """ipcrm every System V IPC object owned by `uid` (/proc/sysvipc lists them)."""
+    ipcrm = shutil.which("ipcrm") or shutil.which("ipcrm", path="/usr/bin:/bin")
+    for kind, (id_column, flag) in _IPC.items():
+        try:
+            header, *rows = Path(f"/proc/sysvipc/{kind}").read_text().splitlines()
+        except (OSError, ValueError):
+            continue
+        columns = header.split()
+        for row in rows:
+            fields = row.split()
+            try:
+                if ipcrm and int(fields[columns.index("uid")]) == uid:
+                    subprocess.run([ipcrm, flag, fields[columns.index(id_column)]], capture_output=True)
+            except (ValueError, IndexError):
                 pass
 
 

@@ -219,6 +219,20 @@ class ModeTests:
         self.assertLess(seconds, 4.0, f"0.5 CPU-seconds of work took {seconds:.1f} s beside 40 busy processes")
         self.assertNoSurvivors(token)
 
+    def test_shared_memory_and_lock_files_are_gone_when_the_sandbox_closes(self):
+        # They outlive every process: a daemon once left both behind in the user mode.
+        if self.mode == "none":
+            self.skipTest("limits only: the grader's own user, whose files are its own")
+        name = f"caustic-test-{uuid.uuid4().hex}"
+        with Sandbox([], self.scratch, mode=self.mode) as sandbox:
+            result = self.run_program("leave-ipc-and-lock", name, sandbox=sandbox)
+            uid = sandbox.user[1] if sandbox.user else os.geteuid()
+        self.assertEqual(result.returncode, 0, result.describe())
+        self.assertNotIn("segment -1", result.stdout)
+        self.assertFalse(Path("/run/lock", name).exists(), "a lock file of the sandbox's user was left")
+        rows = Path("/proc/sysvipc/shm").read_text().splitlines()[1:]
+        self.assertFalse([r for r in rows if r.split()[7] == str(uid)], "a shared-memory segment was left")
+
     def test_ending_a_run_kills_nothing_outside_it_with_the_same_uid(self):
         # Another grading (a chroot's or container's) may run as the same uid: a bubblewrap
         # sandbox's processes are its pid namespace's, a run's are its cgroup's, and only
