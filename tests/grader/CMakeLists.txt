@@ -107,6 +107,11 @@ add_test(NAME "grader: a rejected case fails only when a second render with fres
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/test_confirmation.py")
 set_tests_properties("grader: a rejected case fails only when a second render with fresh seeds confirms it"
                      PROPERTIES LABELS "unit;grader")
+# A case whose program holds the reference's code shows only its verdict, in the grader's
+# words, and none of its pictures (sealed_cases.py; no build, no render).
+set(name "grader: a case run beside the reference's code shows its verdict and nothing the program made")
+add_test(NAME "${name}" COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/test_sealed_cases.py")
+set_tests_properties("${name}" PROPERTIES LABELS "unit;grader")
 # What a submission's build reads, copied where the sandbox can read it (staging.py): a
 # checkout in a 0700 home, made with umask 077.
 add_test(NAME "grader: the build's copy of the framework is complete and readable from a checkout in a 0700 home"

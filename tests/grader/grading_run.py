@@ -20,6 +20,7 @@ import time
 from casework import evaluate, reference_files, report
 from casework.progress import ProgressLine
 from casework.results import Results
+import sealed_cases
 import submission_build
 import unit_tests
 from cpu_quota import usable_cpus
@@ -86,20 +87,21 @@ def _render(program: pathlib.Path, case, seed: int, work: pathlib.Path, isolatio
 
 
 def _case_steps(toolchain: dict, manifest, case, lock: dict, program: pathlib.Path, scratch: pathlib.Path,
-                isolation: str, threads: int, hide: list, runs: list):
+                isolation: str, threads: int, hide: list, runs: list, sealed: bool = False, label: str = ""):
     """The render and compare steps of evaluate.judge_case for one case: the submission's
     program in the sandbox, the grader's compare-images outside it. Each RunResult is
-    appended to `runs` (the first render, then the second when one is needed)."""
+    appended to `runs` (the first render, then the second when one is needed). `sealed`: the
+    program holds the reference's code (sealed_cases.py), so nothing it printed is quoted."""
     exr, stats = reference_files.files_of(manifest, case.render)
     scale = reference_files.threshold_scale(lock)
 
     def render(seed: int, folder: pathlib.Path):
-        work = scratch / "runs" / (case.id if not runs else f"{case.id}-confirmation")
+        work = scratch / "runs" / (case.id + label if not runs else f"{case.id}{label}-confirmation")
         run, image, problem = _render(program, case, seed, work, isolation, threads, hide)
         runs.append(run)
         (folder / "trace.log").write_text(run.stdout + run.stderr)
         if not run.ok or image is None:
-            what = run.describe() if not run.ok else f"exited normally but {problem}"
+            what = run.describe(quote_program=not sealed) if not run.ok else f"exited normally but {problem}"
             return None, evaluate.failed_run("crashed", f"your program {what}", [])
         shutil.move(str(image), folder / "render.exr")
         return folder / "render.exr", None
@@ -113,13 +115,33 @@ def _case_steps(toolchain: dict, manifest, case, lock: dict, program: pathlib.Pa
     return render, compare
 
 
-def _case_output(verdict, note: str | None, run) -> str:
-    lines = [verdict.summary] + verdict.details
+def _case_output(verdict, note: str | None, run, sealed: bool = False) -> str:
+    """The case's words. A sealed case's (its program holds the reference's code) are the
+    grader's alone: the verdict's kind and counts, never a number, a row or a line of output
+    that the program made (sealed_cases.py)."""
+    lines = [sealed_cases.sealed_summary(verdict)] if sealed else [verdict.summary] + verdict.details
     if note:
         lines.append("Note: " + note)
-    if run is not None and run.stderr.strip() and verdict.kind in ("crashed", "refused"):
+    if not sealed and run is not None and run.stderr.strip() and verdict.kind in ("crashed", "refused"):
         lines.append("Your program's last words (stderr):\n" + run.stderr.strip()[-1500:])
     return "\n".join(lines)
+
+
+def _own_view(toolchain, manifest, case, lock, own: pathlib.Path, scratch, isolation, threads, hide, seed: int,
+              case_dir: pathlib.Path) -> list[str]:
+    """A failed sealed case's "where and how": the submission's own program (all its files,
+    no reference code) on the same scene and seed, compared once; its pictures become the
+    case's."""
+    folder = case_dir / sealed_cases.OWN_FOLDER
+    folder.mkdir()
+    render, compare = _case_steps(toolchain, manifest, case, lock, own, scratch, isolation, threads, hide, [],
+                                  label="-own")
+    image, failure = render(seed, folder)
+    if failure is not None:
+        return [sealed_cases.WHY, "Your own program: " + failure.summary]
+    verdict = evaluate.judge(compare(image, folder, None), case.tasks, case.render.spp * case.render.passes)
+    sealed_cases.show_own_pictures(case_dir)
+    return [sealed_cases.WHY, "Your own program: " + verdict.summary] + verdict.details
 
 
 def _blame_hints(manifest, cases_done: dict, results: Results):
@@ -237,6 +259,8 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
             group = tuple(sorted({f for t in case.tasks for f in student.group_of(t)},
                                  key=student.files.index)) if case.build == "task" else None
             program, note = build.program_for(group) if build else (None, None)
+            own, _ = build.program_for(None) if build else (None, None)
+            sealed = program is not None and program != own  # it links the reference's objects
             runs = []
             if bound.reached(results):
                 verdict = evaluate.failed_run("time bound", f"not graded: {bound.reason()}", [])
@@ -246,7 +270,7 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
                 verdict = evaluate.failed_run("not built", f"not graded: {reason}", [])
             else:
                 render, compare = _case_steps(toolchain, manifest, case, locks[case.render.id], program, scratch,
-                                              arguments.isolation, threads, hide, runs)
+                                              arguments.isolation, threads, hide, runs, sealed=sealed)
                 verdict = evaluate.judge_case(case, (case_seed, manifest.confirm_seed(seed, case)), case_dir,
                                               render, compare)
             extra.update(kind=verdict.kind, seconds=round(time.monotonic() - case_start, 2),
@@ -256,8 +280,18 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
                               "limits": run.limits_hit, "isolation": run.isolation}
             run = runs[-1] if runs else None
             case_dirs[case.title] = case_dir
+            output = _case_output(verdict, note, run, sealed)
+            if sealed:
+                sealed_cases.withdraw_pictures(case_dir)
+                extra["statistics"] = sealed_cases.sealed_statistics(verdict.statistics)
+                timed_out = run is not None and any(h.startswith(("wall", "cpu")) for h in run.limits_hit)
+                if not verdict.passed and verdict.kind in sealed_cases.SHOWN_BY_THE_OWN_PROGRAM and own and \
+                        not timed_out and not bound.reached(results):  # a time limit's words are the grader's
+                    output += "\n" + "\n".join(_own_view(toolchain, manifest, case, locks[case.render.id], own,
+                                                          scratch, arguments.isolation, threads, hide, case_seed,
+                                                          case_dir))
             results.add(case.title, case.points if verdict.passed else 0.0, case.points, verdict.passed,
-                        _case_output(verdict, note, run), case.visibility, extra)
+                        output, case.visibility, extra)
             cases_done[case.id] = (case, verdict.kind)
             save()
         _blame_hints(manifest, cases_done, results)
@@ -276,7 +310,8 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
             else:
                 _, note = build.program_for(student.group_of(case.task))  # all your own files, and why
                 entry = unit_tests.grade_task(program, case, tests, seed, scratch / "runs" / case.id,
-                                              manifest.directory / "scenes", arguments.isolation, note, hide)
+                                              manifest.directory / "scenes", arguments.isolation, note, hide,
+                                              own_program=build.own_test_program_for(student.group_of(case.task)))
             entry["extra_data"]["seconds"] = round(time.monotonic() - case_start, 2)
             unit_tests.withhold_without_an_image(entry, case.task, cases_done)
             results.add(entry["name"], entry["score"], entry["max_score"], entry["passed"], entry["output"],

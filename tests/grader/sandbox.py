@@ -112,13 +112,17 @@ class RunResult:
     def ok(self) -> bool:
         return self.returncode == 0 and not self.limits_hit
 
-    def describe(self) -> str:
-        """One line a student can act on."""
+    def describe(self, quote_program: bool = True) -> str:
+        """One line a student can act on. quote_program=False: nothing the program printed
+        (the type and message of an uncaught exception) is quoted, for a program that holds
+        the reference's code (grading_run.py, sealed cases)."""
         if self.limits_hit:
             return "; ".join(_describe_limit(hit) for hit in self.limits_hit)
         if self.exec_error:
             return f"could not be started: {self.exec_error}"
         if self.signal_name:
+            if not quote_program:
+                return f"killed by {self.signal_name} ({_signal_meaning(self.signal_name)})"
             thrown = re.search(r"terminate called after throwing an instance of '([^']+)'(?:\s+what\(\):\s+(.*))?",
                                self.stderr)
             if thrown and self.signal_name == "SIGABRT":

@@ -152,6 +152,11 @@ class BuildResult:
         return None, self.test_failed.get(name, "the unit tests did not build with your files")
 
 
+    def own_test_program_for(self, group: tuple[str, ...]) -> pathlib.Path | None:
+        """The group's unit tests linked with all the submission's own files (no reference code)."""
+        return self.test_programs.get("tests-own-" + _target(group_key(group)))
+
+
 def group_key(group: tuple[str, ...]) -> str:
     return "+".join(group)
 

@@ -37,6 +37,10 @@ STATISTICAL_ATTEMPTS = 3
 REPORT_BYTES = 4 << 20
 MESSAGE_CHARS = 400  # one failure message
 MESSAGES_PER_TEST = 4
+OWN_WORDS = ("(in your own program, all your files, the same test with the same seed says:)")
+OWN_PASSES = ("(the program graded here links the reference's other files, so its messages are not shown; in your "
+              "own program, all your files, the same test with the same seed passes: look at how your files work "
+              "together)")
 TRUST_NOTE = ("(These tests run inside your program, so they give partial credit only; the image tests above, judged "
               "outside it, carry the grade.)")
 _STUB_REACHED = re.compile(r"caustic: TODO\(([^)\s]+)\) is not implemented yet")
@@ -153,30 +157,33 @@ def parse_report(data: bytes, name: str) -> tuple[bool | None, list[str]]:
 
 
 def _run_one(sandbox: Sandbox, work: pathlib.Path, test, task: str, seed: int, number: int,
-             time_limit: float) -> TestRun:
+             time_limit: float, sealed: bool = False, program: str = "./unit-tests") -> TestRun:
+    """One test case in its own process. `sealed`: the program holds the reference's code, so
+    its verdict is kept and its messages are not (grade_task shows the own program's)."""
     report = f"out/{number}.xml"
     limits = Limits(cpu_seconds=time_limit * max(1, os.cpu_count() or 1), wall_seconds=time_limit,
                     memory_bytes=4 << 30, output_bytes=64 << 10, file_bytes=64 << 20)
     # No colour option: Catch2 3 renamed it, and the XML report written to a file has none.
-    run = sandbox.run(["./unit-tests", catch_spec(test.name), "-r", "xml", "-o", report],
+    run = sandbox.run([program, catch_spec(test.name), "-r", "xml", "-o", report],
                       cwd=work, limits=limits, env={"CAUSTIC_TEST_SEED": str(seed)})
     stubs = sorted(set(_STUB_REACHED.findall(run.stderr)))
     try:
         success, messages = parse_report(read_output(work, report, max_bytes=REPORT_BYTES), test.name)
     except Exception as error:  # missing, a link, too large: never read through it
         success, messages = None, [f"no readable test report ({error})"]
-    result = _classify(run, task, stubs, success, messages, seed)
+    result = _classify(run, task, stubs, success, [] if sealed else messages, seed, quote_program=not sealed)
     result.cpu = run.cpu_seconds
     return result
 
 
-def _classify(run, task: str, stubs: list, success, messages: list, seed: int) -> TestRun:
+def _classify(run, task: str, stubs: list, success, messages: list, seed: int, quote_program: bool = True) -> TestRun:
     seconds = run.wall_seconds
     if task in stubs:
         return TestRun("not implemented", [f"reaches the stub of {task} (still 'not implemented')"], stubs, seconds,
                        seed)
     if run.limits_hit or run.signal_name or run.exec_error:
-        return TestRun("crashed", [f"the test program {run.describe()}"] + messages[:1], stubs, seconds, seed)
+        return TestRun("crashed", [f"the test program {run.describe(quote_program)}"] + messages[:1], stubs,
+                       seconds, seed)
     if stubs:
         return TestRun("failed", [f"needs {' and '.join(stubs)}, whose stub is still in your files"], stubs,
                        seconds, seed)
@@ -191,12 +198,20 @@ def _classify(run, task: str, stubs: list, success, messages: list, seed: int) -
 
 
 def grade_task(program: pathlib.Path, case: UnitCase, tests: list, grading_seed: int, work: pathlib.Path,
-               scenes: pathlib.Path, isolation: str, note: str | None = None, hide: list = ()) -> dict:
+               scenes: pathlib.Path, isolation: str, note: str | None = None, hide: list = (),
+               own_program: pathlib.Path | None = None) -> dict:
     """Runs the task's test cases; returns name, score, passed, output and extra_data for results.add.
-    `hide`: private_paths(), out of the tests' reach in every mode."""
+    `hide`: private_paths(), out of the tests' reach in every mode. `own_program`: the
+    submission's own test program (all its files, no reference code), where `program` is
+    another: `program` then links the reference's objects, so its verdicts count and its
+    messages are never shown (sealed_cases.py); a failed test's messages come from running
+    it again, same seed, in `own_program`."""
     work.mkdir()
-    shutil.copyfile(program, work / "unit-tests")
-    (work / "unit-tests").chmod(0o755)
+    sealed = own_program is not None and own_program != program
+    for name, source in (("unit-tests", program), ("unit-tests-own", own_program if sealed else None)):
+        if source:
+            shutil.copyfile(source, work / name)
+            (work / name).chmod(0o755)
     (work / "out").mkdir()
     # The tests open CAUSTIC_SOURCE_DIR "/assignments/monte-carlo/scenes/...", "." here.
     shutil.copytree(scenes, work / "assignments" / "monte-carlo" / "scenes",
@@ -214,14 +229,24 @@ def grade_task(program: pathlib.Path, case: UnitCase, tests: list, grading_seed:
                     break
                 number += 1
                 outcome = _run_one(sandbox, work, test, case.task, test_seed(grading_seed, case.id, test.name, attempt),
-                                   number, round(min(case.time_limit, left), 1))
+                                   number, round(min(case.time_limit, left), 1), sealed=sealed)
                 spent += outcome.seconds
                 attempts.append(outcome)
                 if outcome.verdict != "failed" or outcome.stubs:  # retried: assertion failures only
                     break
             runs[test.name] = attempts
-    final = {name: next((a for a in attempts if a.verdict == "passed"), attempts[-1])
-             for name, attempts in runs.items()}
+        final = {name: next((a for a in attempts if a.verdict == "passed"), attempts[-1])
+                 for name, attempts in runs.items()}
+        if sealed:  # the words of a failed test: from the submission's own program, same seed
+            for test in tests:
+                run = final[test.name]
+                if run.verdict in ("passed", "not implemented", "not run") or case.task_time_limit - spent < 1:
+                    continue
+                number += 1
+                own = _run_one(sandbox, work, test, case.task, run.seed, number,
+                               round(min(case.time_limit, case.task_time_limit - spent), 1), program="./unit-tests-own")
+                spent += own.seconds
+                run.messages = [OWN_WORDS if own.verdict != "passed" else OWN_PASSES] + own.messages
     passed = sum(1 for run in final.values() if run.verdict == "passed")
     total = len(tests)
     not_implemented = any(run.verdict == "not implemented" for run in final.values())

@@ -99,6 +99,11 @@ class MutantGradingTests(unittest.TestCase):
                 confirmation = test["extra_data"]["statistics"].get("confirmation", {})
                 self.assertTrue(confirmation.get("confirmed"), f"{name}: {confirmation}")
                 self.assertIn("Confirmed by a second render", test["output"])
+                # Its program holds the reference's code: the grader's words only, then the
+                # submission's own program on the same scene (tests/grader/sealed_cases.py).
+                sealed, _, own = test["output"].partition("Your own program: ")
+                self.assertTrue(own, f"{name}: no own-program view: {test['output'][:400]}")
+                self.assertNotIn("yours", sealed, f"{name}: a value of the sealed render is quoted")
 
     def test_the_unit_tests_blame_the_task_with_the_bug_and_not_its_caller(self):
         for case_id, passes in UNIT_CASES.items():
