@@ -77,6 +77,27 @@ class ProjectTests(unittest.TestCase):
         self.assertEqual([p for p in original if p in self.plan.text], [])
         self.assertIn("-fno-use-linker-plugin", self.plan.text)
 
+    def test_no_program_grading_a_task_links_the_reference_s_file_of_that_task(self):
+        # A submission that leaves a task's functions out of its file (or defines them weak in
+        # another) once got the reference's for them: a task's program must take that task's
+        # files from the submission alone, and the submission's own programs no reference
+        # object at all (what a failed per-task case is explained with: sealed_cases.py).
+        student = StudentFiles.read(ROOT / "skeleton")
+        by_path = {str(path): name for name, path in self.plan.link_inputs.items()}
+        linked = {call.group(1): [by_path[p] for p in re.findall(r'"([^"]+)"', call.group(2)) if p in by_path]
+                  for call in re.finditer(r"^graded_program\((\S+) (.*)\)$", self.plan.text, re.M)}
+        self.assertGreater(len(linked), 10)
+        for group in self.plan.groups:
+            key = submission_build._target(submission_build.group_key(group))
+            for program in (f"trace-{key}", f"tests-{key}"):
+                for variant in ("", "-public", "-two-call"):
+                    if program + variant in linked:
+                        own_files = [f for f in linked[program + variant] if f in group]
+                        self.assertEqual(own_files, [], f"{program + variant} links the reference's {own_files}")
+        for program, files in linked.items():
+            if program == "trace-own" or program.startswith("tests-own-"):
+                self.assertEqual(files, [], f"{program} links reference objects")
+
     def test_the_unit_tests_of_every_task_are_in_a_program(self):
         programs = set(self.plan.tests)
         self.assertIn("tests-lights_h_lights_cpp-two-call", programs)
