@@ -30,7 +30,7 @@ import time
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from casework import evaluate, manifest as manifest_module, report  # noqa: E402
 from casework.progress import ProgressLine  # noqa: E402
-from casework.reference_files import StaleReference, files_of, threshold_scale, verify  # noqa: E402
+from casework.reference_files import StaleReference, files_of, verify  # noqa: E402
 from casework.results import Results  # noqa: E402
 
 SKELETON = pathlib.Path(__file__).resolve().parents[1]
@@ -73,7 +73,7 @@ def main(argv=None) -> int:
         progress.update(index, case.id)
         case_start = time.monotonic()
         try:
-            entry = verify(manifest, case.render, fix="the shipped reference does not match its scene or the "
+            verify(manifest, case.render, fix="the shipped reference does not match its scene or the "
                            "manifest: get a fresh copy of assignments/ from the course")
         except StaleReference as error:
             print(f"check_public: {error}", file=sys.stderr)
@@ -100,7 +100,7 @@ def main(argv=None) -> int:
 
         def compare_image(image: pathlib.Path, folder: pathlib.Path, first):
             return evaluate.run_compare(str(compare), stats, exr, image, case.render.units, manifest.case_alpha(),
-                                        threshold_scale(entry), folder,
+                                        folder,
                                         confirm=(first, manifest.confirm_alpha) if first else None,
                                         replay_floor=manifest.replay_floor)
 

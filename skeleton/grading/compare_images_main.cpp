@@ -4,7 +4,7 @@
 //       The reference's block and region statistics from one image (path tracing: its
 //       per-pixel variances) or from several independent images (photon passes).
 //   compare-images test --reference REF.json --units N --image SUB.exr --out DIR --alpha A
-//                       [--threshold-scale S] [--reference-image REF.exr] [--replay-floor F]
+//                       [--reference-image REF.exr] [--replay-floor F]
 //       Tests a render of N units against the reference: DIR/comparison.json (the verdict)
 //       and pictures. Exit 0 when the comparison was made, whatever it found. With
 //       --replay-floor F (the manifest's replayFloor), an image whose block tests' mean z^2 is
@@ -93,7 +93,7 @@ int test(int argc, char** argv)
     options.add_options()("reference", po::value(&referencePath)->required())(
         "units", po::value(&settings.submissionUnits)->required())("image", po::value(&imagePath)->required())(
         "out", po::value(&outDir)->required())("alpha", po::value(&settings.familyAlpha)->required())(
-        "threshold-scale", po::value(&settings.thresholdScale))("reference-image", po::value(&referenceImagePath))(
+        "reference-image", po::value(&referenceImagePath))(
         "confirm", po::value(&confirmPath))("confirm-alpha", po::value(&confirmAlpha))(
         "replay-floor", po::value(&settings.replayFloor));
     parse(argc, argv, options, {});
@@ -101,7 +101,6 @@ int test(int argc, char** argv)
     if (!confirmPath.empty() && !(confirmAlpha > 0 && confirmAlpha < 1))
         throw std::runtime_error("--confirm needs --confirm-alpha in (0, 1)");
     if (!(settings.submissionUnits >= 1)) throw std::runtime_error("--units must be at least 1");
-    if (!(settings.thresholdScale >= 1)) throw std::runtime_error("--threshold-scale must be at least 1");
     if (!(settings.replayFloor >= 0 && settings.replayFloor < 1))
         throw std::runtime_error("--replay-floor must be in [0, 1)");
 
@@ -133,7 +132,7 @@ int test(int argc, char** argv)
     if (!confirmPath.empty()) {
         const Confirmation confirmation =
             confirmRejections(rejectedTestsFromJson(referenceStats, readJsonFile(confirmPath)), comparison,
-                              confirmAlpha, settings.thresholdScale, fewestDegreesOfFreedom(referenceStats));
+                              confirmAlpha, fewestDegreesOfFreedom(referenceStats));
         verdict["confirmation"] = confirmationToJson(referenceStats, confirmation);
         std::printf(
             "confirmation: %d of the %zu tests the first render rejected are rejected again (one-sided, "
@@ -234,7 +233,7 @@ int main(int argc, char** argv)
     const std::string usage =
         "usage: compare-images reference --layout L.json --units N --out REF.json [--mean-out M.exr] IMAGE.exr...\n"
         "       compare-images test --reference REF.json --units N --image SUB.exr --out DIR --alpha A\n"
-        "                           [--threshold-scale S] [--reference-image REF.exr] [--replay-floor F]\n"
+        "                           [--reference-image REF.exr] [--replay-floor F]\n"
         "                           [--confirm FIRST.json --confirm-alpha A]\n"
         "       compare-images diff A.exr B.exr [--block 16] [--alpha 0.01] [--out DIR]\n";
     if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {

@@ -181,7 +181,6 @@ Json comparisonToJson(const ReferenceStatistics& reference, const Comparison& co
                          {"rejectedCount", comparison.rejectedCount},
                          {"criticalZ", comparison.criticalZ},
                          {"familyAlpha", settings.familyAlpha},
-                         {"thresholdScale", settings.thresholdScale},
                          {"submissionUnits", settings.submissionUnits},
                          {"meanSquaredBlockZ", comparison.meanSquaredBlockZ},
                          {"closenessTests", comparison.closenessTests},

@@ -176,13 +176,12 @@ double fewestDegreesOfFreedom(const ReferenceStatistics& reference)
 }
 
 Confirmation confirmRejections(const std::vector<AreaTest>& firstRejected, const Comparison& second,
-                               double confirmAlpha, double thresholdScale, double degreesOfFreedom)
+                               double confirmAlpha, double degreesOfFreedom)
 {
     Confirmation result;
     result.confirmAlpha = confirmAlpha;
     if (firstRejected.empty()) return result;
-    result.criticalZ =
-        oneSidedCriticalValue(confirmAlpha, int(firstRejected.size()), degreesOfFreedom) * thresholdScale;
+    result.criticalZ = oneSidedCriticalValue(confirmAlpha, int(firstRejected.size()), degreesOfFreedom);
     for (const AreaTest& first : firstRejected) {
         const std::size_t index = std::size_t(first.area) * 3 + std::size_t(first.channel);
         if (index >= second.tests.size())
@@ -202,8 +201,7 @@ Comparison compareWithReference(const ReferenceStatistics& reference, const Chan
 {
     Comparison result;
     result.testCount = int(reference.areas.size()) * 3;
-    result.criticalZ = criticalValue(settings.familyAlpha, result.testCount, fewestDegreesOfFreedom(reference)) *
-                       settings.thresholdScale;
+    result.criticalZ = criticalValue(settings.familyAlpha, result.testCount, fewestDegreesOfFreedom(reference));
     for (std::size_t a = 0; a < reference.areas.size(); ++a) {
         const AreaReference& value = reference.values[a];
         for (int c = 0; c < 3; ++c) {

@@ -91,7 +91,6 @@ struct AreaTest {
 struct ComparisonSettings {
     double submissionUnits = 1;  // spp (path) or passes (photon) the submission was asked for
     double familyAlpha = 0;  // false-failure rate of the whole comparison: the manifest's, never a default
-    double thresholdScale = 1;  // calibration: >1 where the reference's own renders showed heavier tails
     // Below this mean of z^2 over the block tests an image is closer to the reference than its
     // own noise allows: a copy of the reference's mean image, not a render (0: not checked).
     double replayFloor = 0;
@@ -143,7 +142,7 @@ double oneSidedCriticalValue(double familyAlpha, int tests, double degreesOfFree
 // `firstRejected`: the first render's rejected tests (area, channel and z are read);
 // `second`: the whole comparison of the second render.
 Confirmation confirmRejections(const std::vector<AreaTest>& firstRejected, const Comparison& second,
-                               double confirmAlpha, double thresholdScale, double degreesOfFreedom);
+                               double confirmAlpha, double degreesOfFreedom);
 
 // The reference's fewest degrees of freedom over its areas: what the thresholds use.
 double fewestDegreesOfFreedom(const ReferenceStatistics& reference);

@@ -60,7 +60,8 @@ def main():
         # case_alpha() is the whole grading's share per case: computed before the cut.
         manifest = dataclasses.replace(manifest, cases=tuple(c for c in manifest.cases if c.id in arguments.cases),
                                        family_alpha=1.0 - (1.0 - manifest.case_alpha()) ** len(arguments.cases))
-    locks = {c.render.id: reference_files.verify(manifest, c.render) for c in manifest.cases}
+    for case in manifest.cases:  # a stale reference stops the study before any work
+        reference_files.verify(manifest, case.render)
     arguments.out.mkdir(parents=True, exist_ok=True)
     scratch = pathlib.Path(tempfile.mkdtemp(prefix="caustic-fairness-"))
     scratch.chmod(0o711)
@@ -83,8 +84,7 @@ def main():
         work.mkdir(mode=0o711, parents=True)
         (work / "runs").mkdir(mode=0o711)
         runs, comparisons = [], []
-        render, compare = _case_steps(toolchain, manifest, case, locks[case.render.id], program, work,
-                                      arguments.isolation, 1, [], runs)
+        render, compare = _case_steps(toolchain, manifest, case, program, work, arguments.isolation, 1, [], runs)
 
         def compare_kept(image, out, first):
             comparisons.append(compare(image, out, first))

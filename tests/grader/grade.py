@@ -95,10 +95,7 @@ def main(argv=None) -> int:
         if arguments.regenerate_references:
             summary = references.regenerate(toolchain, manifest, only=arguments.only, show_progress=not arguments.quiet)
             for render_id, entry in summary.items():
-                calibration = entry["calibration"]
-                print(f"{render_id}: {entry['units']} units in {entry['seconds']} s; calibration: threshold scale "
-                      f"{calibration['thresholdScale']:.3f}, worst |z| of {calibration['renders']} renders "
-                      f"{max(calibration['worstAbsZ']):.2f} (critical {calibration['criticalZ']:.2f})")
+                print(f"{render_id}: {entry['units']} units in {entry['seconds']} s")
             return 0
         import grading_run  # noqa: E402  (imported late: regeneration does not need it)
         seed = arguments.seed if arguments.seed is not None else manifest_module.fresh_grading_seed()

@@ -86,14 +86,13 @@ def _render(program: pathlib.Path, case, seed: int, work: pathlib.Path, isolatio
     return result, image, problem
 
 
-def _case_steps(toolchain: dict, manifest, case, lock: dict, program: pathlib.Path, scratch: pathlib.Path,
+def _case_steps(toolchain: dict, manifest, case, program: pathlib.Path, scratch: pathlib.Path,
                 isolation: str, threads: int, hide: list, runs: list, sealed: bool = False, label: str = ""):
     """The render and compare steps of evaluate.judge_case for one case: the submission's
     program in the sandbox, the grader's compare-images outside it. Each RunResult is
     appended to `runs` (the first render, then the second when one is needed). `sealed`: the
     program holds the reference's code (sealed_cases.py), so nothing it printed is quoted."""
     exr, stats = reference_files.files_of(manifest, case.render)
-    scale = reference_files.threshold_scale(lock)
 
     def render(seed: int, folder: pathlib.Path):
         work = scratch / "runs" / (case.id + label if not runs else f"{case.id}{label}-confirmation")
@@ -108,7 +107,7 @@ def _case_steps(toolchain: dict, manifest, case, lock: dict, program: pathlib.Pa
 
     def compare(image: pathlib.Path, folder: pathlib.Path, first: pathlib.Path | None) -> dict:
         return evaluate.run_compare(toolchain["compareImages"], stats, exr, image, case.render.units,
-                                    manifest.case_alpha(), scale, folder,
+                                    manifest.case_alpha(), folder,
                                     confirm=(first, manifest.confirm_alpha) if first else None,
                                     replay_floor=manifest.replay_floor)
 
@@ -127,14 +126,14 @@ def _case_output(verdict, note: str | None, run, sealed: bool = False) -> str:
     return "\n".join(lines)
 
 
-def _own_view(toolchain, manifest, case, lock, own: pathlib.Path, scratch, isolation, threads, hide, seed: int,
+def _own_view(toolchain, manifest, case, own: pathlib.Path, scratch, isolation, threads, hide, seed: int,
               case_dir: pathlib.Path) -> list[str]:
     """A failed sealed case's "where and how": the submission's own program (all its files,
     no reference code) on the same scene and seed, compared once; its pictures become the
     case's."""
     folder = case_dir / sealed_cases.OWN_FOLDER
     folder.mkdir()
-    render, compare = _case_steps(toolchain, manifest, case, lock, own, scratch, isolation, threads, hide, [],
+    render, compare = _case_steps(toolchain, manifest, case, own, scratch, isolation, threads, hide, [],
                                   label="-own")
     image, failure = render(seed, folder)
     if failure is not None:
@@ -201,7 +200,8 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
     start = time.monotonic()
     out.mkdir(parents=True, exist_ok=True)
     cases = [c for c in manifest.cases if not arguments.cases or c.id in arguments.cases]
-    locks = {c.render.id: reference_files.verify(manifest, c.render) for c in cases}  # stale: stops before any work
+    for case in cases:  # a stale reference stops the grading before any work
+        reference_files.verify(manifest, case.render)
     submission = resolve_submission(submission_name, toolchain)
     student = submission_build.StudentFiles.read(pathlib.Path(toolchain["skeletonDir"]))
     tests_by_task = submission_build.unit_tests(pathlib.Path(toolchain["testDir"])) if "testDir" in toolchain else {}
@@ -269,8 +269,8 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
                     "your files do not compile (see the Build test)"
                 verdict = evaluate.failed_run("not built", f"not graded: {reason}", [])
             else:
-                render, compare = _case_steps(toolchain, manifest, case, locks[case.render.id], program, scratch,
-                                              arguments.isolation, threads, hide, runs, sealed=sealed)
+                render, compare = _case_steps(toolchain, manifest, case, program, scratch, arguments.isolation,
+                                              threads, hide, runs, sealed=sealed)
                 verdict = evaluate.judge_case(case, (case_seed, manifest.confirm_seed(seed, case)), case_dir,
                                               render, compare)
             extra.update(kind=verdict.kind, seconds=round(time.monotonic() - case_start, 2),
@@ -287,9 +287,8 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
                 timed_out = run is not None and any(h.startswith(("wall", "cpu")) for h in run.limits_hit)
                 if not verdict.passed and verdict.kind in sealed_cases.SHOWN_BY_THE_OWN_PROGRAM and own and \
                         not timed_out and not bound.reached(results):  # a time limit's words are the grader's
-                    output += "\n" + "\n".join(_own_view(toolchain, manifest, case, locks[case.render.id], own,
-                                                          scratch, arguments.isolation, threads, hide, case_seed,
-                                                          case_dir))
+                    output += "\n" + "\n".join(_own_view(toolchain, manifest, case, own, scratch,
+                                                          arguments.isolation, threads, hide, case_seed, case_dir))
             results.add(case.title, case.points if verdict.passed else 0.0, case.points, verdict.passed,
                         output, case.visibility, extra)
             cases_done[case.id] = (case, verdict.kind)

@@ -4,13 +4,12 @@ For every render of the manifest, `regenerate` makes, in the render's reference 
   <id>.exr         the reference's mean image (and per-pixel variance), for pictures
   <id>.stats.json  per block and region: mean and one unit's variance (compare-images reference)
 and records in references.lock.json, beside them: the render's fingerprint (settings and
-scene bytes), seeds, build id, unit count, SHA-256 of both files, and the calibration.
+scene bytes), seeds, build id, unit count and SHA-256 of both files.
 
-Calibration: the reference is rendered again at the grading budget with seeds of its own
-and tested against itself. Where the pooled |z| of those renders is heavier-tailed than the
-normal law (caustics found by chance), the threshold is scaled up by the ratio of their
-99th percentile to the normal one, so that a correct submission is not failed for the
-heavy tail of its own estimator. The scale and the renders' worst |z| are in the lock.
+The threshold is the manifest's alone (familyAlpha, Sidak-corrected): heavy tails of a
+correct render are handled by the confirmation render (casework/evaluate.py), which left a
+per-render calibration of the threshold with nothing measurable to do (tests/docs/grader.md,
+"The calibration, retired").
 """
 from __future__ import annotations
 
@@ -20,7 +19,6 @@ import json
 import os
 import pathlib
 import shutil
-import statistics
 import subprocess
 import sys
 import tempfile
@@ -30,9 +28,8 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "skeleton" 
 from casework import manifest as manifest_module  # noqa: E402
 from casework.progress import ProgressLine  # noqa: E402
 from casework.reference_files import (LOCK_NAME, StaleReference, files_of, read_lock, sha256,  # noqa: E402,F401
-                                      threshold_scale, verify)
+                                      verify)
 
-NORMAL_99 = 2.5758293035489004  # two-sided 1% point of the normal law
 
 
 def reference_seed(render_id: str, index: int) -> int:
@@ -80,34 +77,12 @@ def _render_reference(toolchain, manifest, render, work: pathlib.Path, jobs: int
     return [str(s) for s in seeds], 1, images
 
 
-def _calibrate(toolchain, manifest, render, stats: pathlib.Path, exr: pathlib.Path, work: pathlib.Path,
-               jobs: int) -> dict:
-    """Renders the reference at the grading budget with its own seeds and tests it against itself."""
-    count = manifest.calibration_renders
-    seeds = [reference_seed(render.id, 1_000_000 + c) for c in range(count)]
-
-    def one(c_seed):
-        c, seed = c_seed
-        image = work / f"calibration-{c:03d}.exr"
-        _run([toolchain["traceReference"], str(render.scene), "-o", str(image)] + render.trace_arguments(seed) +
-             ["--threads", "1"], f"rendering calibration {c} of {render.id}")
-        out = work / f"calibration-{c:03d}"
-        _run([toolchain["compareImages"], "test", "--reference", str(stats), "--units", str(render.units),
-              "--image", str(image), "--out", str(out), "--alpha", str(manifest.case_alpha())],
-             f"testing calibration {c} of {render.id}")
-        return json.loads((out / "comparison.json").read_text())
-
-    with concurrent.futures.ThreadPoolExecutor(jobs) as pool:
-        verdicts = list(pool.map(one, enumerate(seeds)))
-    pooled = sorted(abs(z) for verdict in verdicts for z in verdict["z"])
-    q99 = pooled[min(len(pooled) - 1, int(0.99 * len(pooled)))]
-    scale = max(1.0, q99 / NORMAL_99)
-    critical = verdicts[0]["criticalZ"] * scale
-    worst = [max(abs(z) for z in verdict["z"]) for verdict in verdicts]
-    return {"renders": count, "seeds": [str(s) for s in seeds], "pooledQuantile99": q99,
-            "thresholdScale": scale, "criticalZ": critical, "worstAbsZ": worst,
-            "failuresAtCriticalZ": sum(1 for w in worst if w > critical),
-            "medianWorstAbsZ": statistics.median(worst), "buildId": verdicts[0]["header"].get("buildId", "?")}
+def _build_id(toolchain, stats: pathlib.Path, image: pathlib.Path, units: int, work: pathlib.Path) -> str:
+    """The build id the reference's renders carry in their header (read by compare-images)."""
+    out = work / "header"
+    _run([toolchain["compareImages"], "test", "--reference", str(stats), "--units", str(units), "--image", str(image),
+          "--out", str(out), "--alpha", "0.001"], "reading the reference render's header")
+    return json.loads((out / "comparison.json").read_text()).get("header", {}).get("buildId", "?")
 
 
 def regenerate(toolchain: dict, manifest, *, only: list[str] | None = None, jobs: int | None = None,
@@ -135,7 +110,7 @@ def regenerate(toolchain: dict, manifest, *, only: list[str] | None = None, jobs
             else:
                 shutil.copyfile(images[0], new_exr)
             _run(argv + [str(i) for i in images], f"reference statistics of {render.id}")
-            calibration = _calibrate(toolchain, manifest, render, new_stats, new_exr, work, jobs)
+            build_id = _build_id(toolchain, new_stats, images[0], units_each, work)
             # Only now, with everything made, replace the old files (each by a rename).
             for made, final in ((new_exr, exr), (new_stats, stats)):
                 shutil.copyfile(made, final.with_suffix(final.suffix + ".partial"))
@@ -144,8 +119,8 @@ def regenerate(toolchain: dict, manifest, *, only: list[str] | None = None, jobs
         lock[render.id] = {
             "fingerprint": render.fingerprint(render.scene.read_text()),
             "scene": render.scene.name, "method": render.method, "units": units_each * len(images),
-            "seeds": seeds, "buildId": calibration.pop("buildId"), "exrSha256": sha256(exr), "statsSha256": sha256(stats),
-            "calibration": calibration, "seconds": round(time.monotonic() - start, 1),
+            "seeds": seeds, "buildId": build_id, "exrSha256": sha256(exr), "statsSha256": sha256(stats),
+            "seconds": round(time.monotonic() - start, 1),
         }
         write_lock(exr.parent, lock)
         summary[render.id] = lock[render.id]

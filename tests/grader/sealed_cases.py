@@ -51,8 +51,8 @@ SHOWN_BY_THE_OWN_PROGRAM = ("wrong", "too close", "refused", "crashed")
 
 def sealed_statistics(statistics: dict) -> dict:
     """extra_data's statistics of a sealed case: the counts and the threshold, no value of the image."""
-    kept = {k: statistics[k] for k in ("tests", "rejectedCount", "criticalZ", "familyAlpha", "thresholdScale",
-                                       "submissionUnits") if k in (statistics or {})}
+    kept = {k: statistics[k] for k in ("tests", "rejectedCount", "criticalZ", "familyAlpha", "submissionUnits")
+            if k in (statistics or {})}
     if "confirmation" in (statistics or {}):
         kept["confirmation"] = {k: statistics["confirmation"].get(k) for k in ("seed", "confirmed", "tests",
                                                                                   "confirmedCount", "criticalZ")}

@@ -55,7 +55,7 @@ def compare(program: str, image: pathlib.Path, out: pathlib.Path) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     render = "cornell-spheres.path"
     return evaluate.run_compare(program, REFERENCES / f"{render}.stats.json", REFERENCES / f"{render}.exr", image,
-                                8, 0.001, 1.0, out)
+                                8, 0.001, out)
 
 
 class StandInTests(unittest.TestCase):

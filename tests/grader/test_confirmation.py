@@ -30,7 +30,7 @@ def row(z: float, rejected: bool, first_z: float | None = None) -> dict:
 
 def comparison(rejected: list, header: dict | None = None, confirmation: dict | None = None) -> dict:
     data = {"passed": not rejected, "tests": 204, "rejectedCount": len(rejected), "criticalZ": 5.5,
-            "familyAlpha": 5.6e-5, "thresholdScale": 1.0, "submissionUnits": 8, "rejected": rejected,
+            "familyAlpha": 5.6e-5, "submissionUnits": 8, "rejected": rejected,
             "worst": rejected or [row(1.0, False)], "regions": [], "z": [], "header": header or {"spp": 128}}
     if confirmation is not None:
         data["confirmation"] = confirmation

@@ -93,7 +93,7 @@ TEST_CASE("grader statistics: a failure is confirmed only by the same test, in t
     SECTION("a correct second render confirms nothing")
     {
         const Confirmation none = confirmRejections(
-            rejected, compareWithReference(reference, flatImage(16, 8, 1.0f, 0.0f), settings), 0.001, 1.0, dof);
+            rejected, compareWithReference(reference, flatImage(16, 8, 1.0f, 0.0f), settings), 0.001, dof);
         CHECK_FALSE(none.confirmed());
         CHECK(none.tests.size() == 2);
         CHECK(none.criticalZ == Approx(expectedZ));
@@ -101,7 +101,7 @@ TEST_CASE("grader statistics: a failure is confirmed only by the same test, in t
     SECTION("the same bug again is confirmed, and only where the first failed")
     {
         const Confirmation again =
-            confirmRejections(rejected, compareWithReference(reference, first, settings), 0.001, 1.0, dof);
+            confirmRejections(rejected, compareWithReference(reference, first, settings), 0.001, dof);
         CHECK(again.confirmedCount == 2);
         CHECK(again.firstZ[0] == firstComparison.tests[again.tests[0].area * 3 + 1].z);
     }
@@ -113,16 +113,11 @@ TEST_CASE("grader statistics: a failure is confirmed only by the same test, in t
             elsewhere.channels["G"][std::size_t(y) * 16 + 12] = 2.0f;  // block (1, 0)
         }
         CHECK_FALSE(
-            confirmRejections(rejected, compareWithReference(reference, dark, settings), 0.001, 1.0, dof).confirmed());
+            confirmRejections(rejected, compareWithReference(reference, dark, settings), 0.001, dof).confirmed());
         const Confirmation moved =
-            confirmRejections(rejected, compareWithReference(reference, elsewhere, settings), 0.001, 1.0, dof);
+            confirmRejections(rejected, compareWithReference(reference, elsewhere, settings), 0.001, dof);
         CHECK(moved.confirmedCount == 1);  // the whole image, still too bright in G; block (0, 0) is not
         CHECK(moved.tests[0].rejected == false);
-    }
-    SECTION("the calibration scale applies to the second threshold too")
-    {
-        const Confirmation scaled = confirmRejections(rejected, firstComparison, 0.001, 1.5, dof);
-        CHECK(scaled.criticalZ == Approx(1.5 * expectedZ));
     }
 }
 

@@ -22,7 +22,7 @@ def comparison(passed: bool, **extra) -> dict:
     row = {"area": "ceiling", "kind": "region", "rect": [13, 0, 51, 5], "channel": "G", "submission": 0.0731,
            "reference": 0.0730, "ratio": 1.001, "standardError": 3e-4, "z": 0.3, "rejected": not passed}
     data = {"passed": passed, "tests": 204, "rejectedCount": 0 if passed else 9, "criticalZ": 5.14,
-            "familyAlpha": 5.6e-5, "thresholdScale": 1.0, "submissionUnits": 256, "meanSquaredBlockZ": 0.97,
+            "familyAlpha": 5.6e-5, "submissionUnits": 256, "meanSquaredBlockZ": 0.97,
             "closenessTests": 192, "rejected": [] if passed else [row], "worst": [row], "regions": [row],
             "header": {"spp": 256, "notImplemented": f"A1.3 {SECRET}", "buildId": SECRET, "seed": SECRET}}
     data.update(extra)
@@ -44,8 +44,8 @@ class SealedCaseTests(unittest.TestCase):
                 self.assertNotIn("0.0731", text)  # the render's own value, in the unsealed rows
                 self.assertNotIn("yours", text)
                 kept = sealed_cases.sealed_statistics(verdict.statistics)
-                self.assertEqual(set(kept) - {"tests", "rejectedCount", "criticalZ", "familyAlpha", "thresholdScale",
-                                              "submissionUnits"}, set())
+                self.assertEqual(set(kept) - {"tests", "rejectedCount", "criticalZ", "familyAlpha", "submissionUnits"},
+                                 set())
         self.assertIn("9 of 204 tests rejected", sealed_cases.sealed_summary(self.verdict(comparison(False))))
 
     def test_the_pictures_are_withdrawn_and_the_own_program_s_shown(self):

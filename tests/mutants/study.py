@@ -29,6 +29,8 @@ from __future__ import annotations
 import argparse
 import contextlib
 import csv
+import json
+import math
 import pathlib
 import shutil
 import sys
@@ -52,7 +54,7 @@ import submission_build  # noqa: E402
 
 RETRIES, RETRY_SECONDS = 3, 30
 RUN_FIELDS = ["mutant", "seed", "case", "tasks", "build", "kind", "passed", "score", "max_score",
-              "firstRejected", "secondConfirmed", "firstWorstZ"]
+              "firstRejected", "secondConfirmed", "firstWorstZ", "criticalZ"]
 
 
 # ---- statistics ---------------------------------------------------------------------------
@@ -121,7 +123,10 @@ def grade_seeds(toolchain, manifest, name: str, folder: pathlib.Path, seeds: lis
                 continue
             statistics = test["extra_data"].get("statistics") or {}
             confirmation = statistics.get("confirmation") or {}
-            worst = statistics.get("worst") or []
+            # The first render's comparison, from the case folder: a per-task case's results
+            # entry holds counts only (its program holds reference code: sealed_cases.py).
+            comparison = out / "cases" / case.id / "comparison.json"
+            worst = json.loads(comparison.read_text()).get("worst") or [] if comparison.is_file() else []
             rows.append({"mutant": name, "seed": seed, "case": case.id, "tasks": " ".join(case.tasks),
                          "build": case.build, "kind": test["extra_data"].get("kind"),
                          "passed": int(test["status"] == "passed"), "score": test["score"],
@@ -130,7 +135,8 @@ def grade_seeds(toolchain, manifest, name: str, folder: pathlib.Path, seeds: lis
                          # rejected tests the second confirmed: the power the confirmation costs.
                          "firstRejected": int(bool(confirmation)), "secondConfirmed":
                          confirmation.get("confirmedCount", ""),
-                         "firstWorstZ": round(abs(worst[0]["z"]), 2) if worst else ""})
+                         "firstWorstZ": round(abs(worst[0]["z"]), 2) if worst else "",
+                         "criticalZ": round(statistics["criticalZ"], 3) if statistics.get("criticalZ") else ""})
         shutil.rmtree(out, ignore_errors=True)
         save(rows[first:])
         log(f"{name}: seed {seed}: lost {sum(r['max_score'] - r['score'] for r in rows if r['seed'] == seed):g} "
@@ -140,8 +146,31 @@ def grade_seeds(toolchain, manifest, name: str, folder: pathlib.Path, seeds: lis
 
 # ---- the summary ----------------------------------------------------------------------------
 
-def summarize(rows: list[dict], student: dict, expected: dict) -> list[dict]:
-    """One row per mutant (and the control): detection, tasks blamed, blame right or not."""
+def effect_size(rows: list[dict], case_id: str, thresholds: dict | None = None) -> dict | None:
+    """Power as an effect size: over the seeds, the mean and spread of the first render's
+    largest |z| in the mutant's own case, its margin over the case's threshold in standard
+    deviations, and the miss rate that predicts (the normal tail below the threshold). A
+    first render that misses is rendered again, so this is the rate at which a case's first
+    render lets a mutant through, before the confirmation. `thresholds`: case -> |z| threshold
+    for rows that do not record theirs."""
+    import statistics as stats
+    from statistics import NormalDist
+    mine = [r for r in rows if r["case"] == case_id and r.get("firstWorstZ") not in ("", None)]
+    values = [float(r["firstWorstZ"]) for r in mine]
+    critical = next((float(r["criticalZ"]) for r in mine if r.get("criticalZ") not in ("", None)),
+                    (thresholds or {}).get(case_id))
+    if len(values) < 2 or critical is None:
+        return None
+    mean, spread = stats.mean(values), stats.stdev(values)
+    margin = (mean - critical) / spread if spread > 0 else float("inf")
+    return {"case": case_id, "seeds": len(values), "meanWorstZ": mean, "sdWorstZ": spread, "threshold": critical,
+            "marginSd": margin, "predictedMiss": NormalDist().cdf(-margin) if spread > 0 else 0.0,
+            "within2Sd": margin < 2}
+
+
+def summarize(rows: list[dict], student: dict, expected: dict, thresholds: dict | None = None) -> list[dict]:
+    """One row per mutant (and the control): detection, tasks blamed, blame right or not, and
+    the effect size in the expected task's own cases (effect_size)."""
     summary = []
     for name in sorted({r["mutant"] for r in rows}, key=lambda n: (n != "reference", n)):
         mine = [r for r in rows if r["mutant"] == name]
@@ -165,6 +194,8 @@ def summarize(rows: list[dict], student: dict, expected: dict) -> list[dict]:
                 right += per_task == {expect}
         n = len(seeds)
         low, high = clopper_pearson(detected, n)
+        own_cases = sorted({r["case"] for r in mine if r["build"] == "task" and r["tasks"] == expect})
+        effects = [e for e in (effect_size(mine, c, thresholds) for c in own_cases) if e]
         other = sorted(t for t in failed_tasks if t != expect)
         summary.append({
             "mutant": name, "expect": expect or "(none: control)", "seeds": n, "detected": detected,
@@ -178,8 +209,17 @@ def summarize(rows: list[dict], student: dict, expected: dict) -> list[dict]:
             "first_rejected": sum(int(r.get("firstRejected") or 0) for r in mine),
             "confirmed": sum(int(r.get("firstRejected") or 0) and not int(r["passed"]) for r in mine),
             "kinds": " ".join(f"{k}:{v}" for k, v in sorted(kinds.items())),
+            "power": "; ".join(f"{e['case']}: |z| {e['meanWorstZ']:.1f} sd {e['sdWorstZ']:.1f} vs {e['threshold']:.2f}, "
+                               f"{e['marginSd']:.1f} sd, miss {e['predictedMiss']:.0e}" for e in effects),
+            "within_2sd": " ".join(e["case"] for e in effects if e["within2Sd"]),
+            # Its own cases' renders are independent: it passes them all with the product.
+            "predicted_miss": math.prod(e["predictedMiss"] for e in effects) if effects else "",
         })
     return summary
+
+
+def _rate(value) -> str:
+    return "-" if value == "" else f"{value:.0e}" if value > 0 else "< 1e-300"
 
 
 def write_tables(summary: list[dict], out: pathlib.Path):
@@ -188,13 +228,15 @@ def write_tables(summary: list[dict], out: pathlib.Path):
         writer.writeheader()
         writer.writerows(summary)
     lines = ["| mutant | expect | seeds | detected | rate (95% CI) | expected task failed | blame right | "
-             "other tasks failed | end-to-end failed | first renders rejected: confirmed |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "other tasks failed | end-to-end failed | first renders rejected: confirmed | effect size in its "
+             "own cases | within 2 sd | predicted miss |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for s in summary:
         lines.append(f"| {s['mutant']} | {s['expect']} | {s['seeds']} | {s['detected']} | {s['detection_rate']:.2f} "
                      f"({s['ci95_low']:.2f}-{s['ci95_high']:.2f}) | {s['expected_task_failed']} | {s['blame_right']} | "
                      f"{s['other_tasks_failed'] or '-'} | "
-                     f"{s['end_to_end_failed']} | {s['confirmed']} of {s['first_rejected']} |")
+                     f"{s['end_to_end_failed']} | {s['confirmed']} of {s['first_rejected']} | {s['power'] or '-'} | "
+                     f"{s['within_2sd'] or '-'} | {_rate(s['predicted_miss'])} |")
     (out / "study.md").write_text("\n".join(lines) + "\n")
 
 

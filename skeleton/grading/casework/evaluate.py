@@ -44,14 +44,14 @@ def not_implemented_tasks(header: dict) -> list[str]:
 
 
 def run_compare(compare_images: str, stats: pathlib.Path, reference_exr: pathlib.Path, image: pathlib.Path,
-                units: int, alpha: float, scale: float, out: pathlib.Path, *,
+                units: int, alpha: float, out: pathlib.Path, *,
                 confirm: tuple[pathlib.Path, float] | None = None, replay_floor: float = 0.0) -> dict:
     """The grader's own comparison (never the submission's process). `confirm`: (the first
     render's comparison.json, confirmAlpha) when `image` is a case's second render;
     `replay_floor`: the manifest's replayFloor."""
     argv = [compare_images, "test", "--reference", str(stats), "--units", str(units), "--image", str(image),
-            "--out", str(out), "--alpha", repr(alpha), "--threshold-scale", repr(scale),
-            "--reference-image", str(reference_exr), "--replay-floor", repr(replay_floor)]
+            "--out", str(out), "--alpha", repr(alpha), "--reference-image", str(reference_exr),
+            "--replay-floor", repr(replay_floor)]
     if confirm:
         argv += ["--confirm", str(confirm[0]), "--confirm-alpha", repr(confirm[1])]
     try:
@@ -91,8 +91,7 @@ def judge(comparison: dict, tasks: tuple, expected_spp: float) -> Verdict:
     header = comparison.get("header", {})
     missing = [t for t in not_implemented_tasks(header) if t in tasks]
     statistics = {key: comparison.get(key) for key in ("tests", "rejectedCount", "criticalZ", "familyAlpha",
-                                                       "thresholdScale", "submissionUnits", "meanSquaredBlockZ",
-                                                       "closenessTests")}
+                                                       "submissionUnits", "meanSquaredBlockZ", "closenessTests")}
     statistics["regions"] = comparison.get("regions", [])
     statistics["worst"] = comparison.get("worst", [])[:5]
     statistics["header"] = {k: header[k] for k in ("badSamples", "notImplemented", "spp", "buildId", "seed")

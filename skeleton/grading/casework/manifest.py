@@ -93,7 +93,6 @@ class Manifest:
     family_alpha: float
     reference_spp: int
     reference_passes: int
-    calibration_renders: int
     renders: dict
     cases: tuple
     hidden_dir: pathlib.Path | None  # the included file's folder, when it was found
@@ -151,7 +150,7 @@ TOP_KEYS = {"assignment", "comment", "familyAlpha", "confirmAlpha", "confirmComm
             "replayComment", "include", "references", "unitTests", "defaults", "renders", "testCases"}
 INCLUDED_KEYS = {"comment", "renders", "testCases"}
 DEFAULT_KEYS = {"width", "height", "blockSize", "timeLimitSeconds", "gradingTimeLimitSeconds"}
-REFERENCE_KEYS = {"path": {"spp"}, "photon": {"passes"}, "calibrationRenders": None}
+REFERENCE_KEYS = {"path": {"spp"}, "photon": {"passes"}}
 CASE_KEYS = {"id", "title", "tasks", "render", "points", "visibility", "build", "timeLimitSeconds"}
 RENDER_KEYS = {"scene", "method", "spp", "passes", "width", "height", "blockSize", "regions", *PHOTON_SETTINGS}
 
@@ -262,5 +261,5 @@ def load(assignment_dir: pathlib.Path, *, include_hidden: bool = True) -> Manife
     _require(grading_time_limit is None or (isinstance(grading_time_limit, (int, float)) and grading_time_limit > 0),
              file, "defaults.gradingTimeLimitSeconds must be a positive number of seconds")
     return Manifest(file, data.get("assignment", file.parent.name), alpha, int(references.get("path", {}).get("spp", 16384)),
-                    int(references.get("photon", {}).get("passes", 128)), int(references.get("calibrationRenders", 16)),
+                    int(references.get("photon", {}).get("passes", 128)),
                     renders, tuple(cases), hidden_dir, float(confirm_alpha), grading_time_limit, float(replay_floor))

@@ -1,8 +1,8 @@
 """The grading references on disk, and the check that they are the ones the manifest means.
 
 Beside each render's <id>.exr and <id>.stats.json, references.lock.json records the render's
-fingerprint (its settings and the scene's bytes), the SHA-256 of both files and the
-calibration (tests/grader/references.py writes it). A reference that does not match is
+fingerprint (its settings and the scene's bytes) and the SHA-256 of both files
+(tests/grader/references.py writes it). A reference that does not match is
 refused, with the command that makes a new one.
 """
 from __future__ import annotations
@@ -48,6 +48,3 @@ def verify(manifest, render, fix: str | None = None) -> dict:
                                  f"corrupted); {fix}")
     return entry
 
-
-def threshold_scale(entry: dict) -> float:
-    return float(entry["calibration"]["thresholdScale"])

@@ -103,7 +103,7 @@ TEST_CASE("A1.3 soft shadow: direct lighting in the penumbra of a large light cl
     }
 }
 
-TEST_CASE("A1.3 direct lighting on back faces (a square lit from behind, a sphere from inside) uses facingNormal",
+TEST_CASE("A1.3 direct lighting on back faces (a square lit from behind, a sphere from inside) matches the closed form",
           "[statistical][A1.3]")
 {
     // Hit::normal is never flipped: here it points away from the light, and a cosine taken
