@@ -36,7 +36,7 @@ sys.path.insert(0, str(HERE.parents[1] / "skeleton" / "grading"))
 from proportion_interval import clopper_pearson, normal_two_sided_tail  # noqa: E402
 from casework import evaluate, manifest as manifest_module, reference_files  # noqa: E402
 import submission_build  # noqa: E402
-from grading_run import _case_steps  # noqa: E402
+from grading_run import case_steps  # noqa: E402
 
 
 def main():
@@ -84,7 +84,7 @@ def main():
         work.mkdir(mode=0o711, parents=True)
         (work / "runs").mkdir(mode=0o711)
         runs, comparisons = [], []
-        render, compare = _case_steps(toolchain, manifest, case, program, work, arguments.isolation, 1, [], runs)
+        render, compare = case_steps(toolchain, manifest, case, program, work, arguments.isolation, 1, [], runs)
 
         def compare_kept(image, out, first):
             comparisons.append(compare(image, out, first))

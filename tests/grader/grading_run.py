@@ -86,12 +86,13 @@ def _render(program: pathlib.Path, case, seed: int, work: pathlib.Path, isolatio
     return result, image, problem
 
 
-def _case_steps(toolchain: dict, manifest, case, program: pathlib.Path, scratch: pathlib.Path,
+def case_steps(toolchain: dict, manifest, case, program: pathlib.Path, scratch: pathlib.Path,
                 isolation: str, threads: int, hide: list, runs: list, sealed: bool = False, label: str = ""):
     """The render and compare steps of evaluate.judge_case for one case: the submission's
     program in the sandbox, the grader's compare-images outside it. Each RunResult is
     appended to `runs` (the first render, then the second when one is needed). `sealed`: the
-    program holds the reference's code (sealed_cases.py), so nothing it printed is quoted."""
+    program holds the reference's code (sealed_cases.py), so nothing it printed is quoted.
+    Public: the fairness study grades its cases with these same steps."""
     exr, stats = reference_files.files_of(manifest, case.render)
 
     def render(seed: int, folder: pathlib.Path):
@@ -133,7 +134,7 @@ def _own_view(toolchain, manifest, case, own: pathlib.Path, scratch, isolation, 
     case's."""
     folder = case_dir / sealed_cases.OWN_FOLDER
     folder.mkdir()
-    render, compare = _case_steps(toolchain, manifest, case, own, scratch, isolation, threads, hide, [],
+    render, compare = case_steps(toolchain, manifest, case, own, scratch, isolation, threads, hide, [],
                                   label="-own")
     image, failure = render(seed, folder)
     if failure is not None:
@@ -269,7 +270,7 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
                     "your files do not compile (see the Build test)"
                 verdict = evaluate.failed_run("not built", f"not graded: {reason}", [])
             else:
-                render, compare = _case_steps(toolchain, manifest, case, program, scratch, arguments.isolation,
+                render, compare = case_steps(toolchain, manifest, case, program, scratch, arguments.isolation,
                                               threads, hide, runs, sealed=sealed)
                 verdict = evaluate.judge_case(case, (case_seed, manifest.confirm_seed(seed, case)), case_dir,
                                               render, compare)
