@@ -93,9 +93,8 @@ int test(int argc, char** argv)
     options.add_options()("reference", po::value(&referencePath)->required())(
         "units", po::value(&settings.submissionUnits)->required())("image", po::value(&imagePath)->required())(
         "out", po::value(&outDir)->required())("alpha", po::value(&settings.familyAlpha)->required())(
-        "reference-image", po::value(&referenceImagePath))(
-        "confirm", po::value(&confirmPath))("confirm-alpha", po::value(&confirmAlpha))(
-        "replay-floor", po::value(&settings.replayFloor));
+        "reference-image", po::value(&referenceImagePath))("confirm", po::value(&confirmPath))(
+        "confirm-alpha", po::value(&confirmAlpha))("replay-floor", po::value(&settings.replayFloor));
     parse(argc, argv, options, {});
     if (!(settings.familyAlpha > 0 && settings.familyAlpha < 1)) throw std::runtime_error("--alpha must be in (0, 1)");
     if (!confirmPath.empty() && !(confirmAlpha > 0 && confirmAlpha < 1))
@@ -150,9 +149,10 @@ int test(int argc, char** argv)
     std::printf("%s: %d of %d tests rejected at |z| > %.2f\n", comparison.passed() ? "passed" : "FAILED",
                 comparison.rejectedCount, comparison.testCount, comparison.criticalZ);
     if (comparison.tooClose)
-        std::printf("too close: mean z^2 over %d block tests is %.3g, below %.3g: a copy of the reference, not a "
-                    "render\n",
-                    comparison.closenessTests, comparison.meanSquaredBlockZ, settings.replayFloor);
+        std::printf(
+            "too close: mean z^2 over %d block tests is %.3g, below %.3g: a copy of the reference, not a "
+            "render\n",
+            comparison.closenessTests, comparison.meanSquaredBlockZ, settings.replayFloor);
     return 0;
 }
 

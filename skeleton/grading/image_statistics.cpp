@@ -230,8 +230,8 @@ Comparison compareWithReference(const ReferenceStatistics& reference, const Chan
         }
     }
     if (result.closenessTests > 0) result.meanSquaredBlockZ /= result.closenessTests;
-    result.tooClose = settings.replayFloor > 0 && result.closenessTests > 0 &&
-                      result.meanSquaredBlockZ < settings.replayFloor;
+    result.tooClose =
+        settings.replayFloor > 0 && result.closenessTests > 0 && result.meanSquaredBlockZ < settings.replayFloor;
     return result;
 }
 
