@@ -147,6 +147,22 @@ add_test(NAME "style: every C++ file is formatted by the checked-in .clang-forma
 set_tests_properties("style: every C++ file is formatted by the checked-in .clang-format" PROPERTIES
   LABELS unit SKIP_RETURN_CODE 77)
 
+# ---- Docs: the TA handbook (INSTRUCTOR-NOTES.md) names only what exists ------------------
+# Its commands are read, not run (most of them build, grade or render for minutes): every
+# path, grade option, CMake target, script option, preset, label and ctest pattern they use
+# must exist, so that a renamed option or file fails here rather than in a TA's hands. The
+# second entry plants one mistake of each kind, so that a check that sees nothing fails too.
+set(name "docs: every command of the TA handbook names files, options and targets that exist")
+add_test(NAME "${name}"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/tools/check_handbook_commands.py"
+          --root "${PROJECT_SOURCE_DIR}")
+set_tests_properties("${name}" PROPERTIES LABELS unit)
+set(name "docs: the handbook check reports a misspelt option, path, target, preset, label and test name")
+add_test(NAME "${name}"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/tools/check_handbook_commands.py"
+          --root "${PROJECT_SOURCE_DIR}" --self-test)
+set_tests_properties("${name}" PROPERTIES LABELS unit)
+
 # ---- Fairness to both fixes of A1.2 -------------------------------------------------------
 # An alternative correct solution that keeps the original two-call Light interface (fix (a),
 # thread_local light point) must pass the same statistical and determinism tests.
