@@ -15,7 +15,7 @@ import secrets
 
 VISIBILITIES = ("visible", "after_due_date", "after_published", "hidden")
 METHODS = ("path", "photon")
-# Seeds at or above this are the references' own (regeneration and calibration); grading
+# Seeds at or above this are the references' own (regeneration); grading
 # seeds stay below, so a submission is never graded with a reference's random numbers.
 REFERENCE_SEED_BASE = 1 << 62
 PHOTON_SETTINGS = {"globalPhotons": "--global-photons", "causticPhotons": "--caustic-photons",
