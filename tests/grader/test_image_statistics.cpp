@@ -166,7 +166,7 @@ TEST_CASE("grader statistics: with Gaussian noise of the stated variance, the te
     CHECK(std::abs(rejected - expected) < 5 * sigma);
 }
 
-TEST_CASE("grader statistics: a copy of the reference is too close; a render with the stated noise is not")
+TEST_CASE("grader statistics: a copy of the reference is too close, a render with the stated noise is not")
 {
     // 64x64, 8x8 blocks: 64 blocks x 3 channels. The reference's mean image itself gives
     // z = 0 in every block (mean z^2 0); noise of the stated variance gives mean z^2 near 1
