@@ -77,7 +77,7 @@ def main():
         seed, case = job
         group = tuple(sorted({f for t in case.tasks for f in student.group_of(t)}, key=student.files.index)) \
             if case.build == "task" else None
-        program, _ = build.program_for(group)
+        program, _ = build.program_for(group, case.lights_interface)
         folder = scratch / "cases" / f"{case.id}-{seed}"
         folder.mkdir(parents=True)
         work = scratch / "work" / f"{case.id}-{seed}"

@@ -259,7 +259,7 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
             extra = {"seed": str(case_seed), "render": case.render.id, "tasks": list(case.tasks)}
             group = tuple(sorted({f for t in case.tasks for f in student.group_of(t)},
                                  key=student.files.index)) if case.build == "task" else None
-            program, note = build.program_for(group) if build else (None, None)
+            program, note = build.program_for(group, case.lights_interface) if build else (None, None)
             own, _ = build.program_for(None) if build else (None, None)
             sealed = program is not None and program != own  # it links the reference's objects
             runs = []

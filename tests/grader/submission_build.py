@@ -63,6 +63,7 @@ LIGHTS_SOURCE = "lights.cpp"
 # The reference's file that calls the lights' interface (A1.3); its two-call variant (fix (a)
 # of A1.2) is prebuilt too, for the A1.2 program of a submission that kept that interface.
 DIRECT_LIGHTING = "direct_lighting.cpp"
+TWO_CALL = " (two-call)"  # the programs key of the lights' group linked with the two-call direct lighting
 # What the link step may do: link. Anything else it would run is refused (see build_submission).
 _LINK_LINE = re.compile(r"^\[\d+/\d+\] Linking CXX executable \S+$")
 BUILD_LIMITS = Limits(cpu_seconds=600, wall_seconds=900, memory_bytes=4 << 30, output_bytes=256 << 10,
@@ -123,8 +124,11 @@ class BuildResult:
     test_programs: dict = dataclasses.field(default_factory=dict)  # program name -> unit-test program
     test_failed: dict = dataclasses.field(default_factory=dict)  # program name -> why no test program
 
-    def program_for(self, group: tuple[str, ...] | None) -> tuple[pathlib.Path | None, str | None]:
+    def program_for(self, group: tuple[str, ...] | None,
+                    lights_interface: str | None = None) -> tuple[pathlib.Path | None, str | None]:
         """The program for a group (None: the submission's own), and a note when it is a fallback.
+        lights_interface "two-call": the lights' group with the reference's two-call direct
+        lighting, which asks the submission's lights getDirection then getAttenuation.
 
         A submission whose own files do not build gets no program at all: a course grades
         programs that compile, so every case then scores 0 with the compiler's reason."""
@@ -133,6 +137,8 @@ class BuildResult:
         if group is None:
             return self.programs.get("own"), None
         key = group_key(group)
+        if lights_interface == "two-call" and key + TWO_CALL in self.programs:
+            return self.programs[key + TWO_CALL], None
         if key in self.programs:
             return self.programs[key], None
         if "own" in self.programs:
@@ -477,6 +483,8 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
                 chosen = name if fits.others_own else name + "-public"
             if chosen and "own" not in failed and compiled(plan.objects[chosen]):
                 wanted.append(chosen)
+                if chosen == name and LIGHTS_HEADER in group:  # the pair too, for the two-call cases
+                    wanted.append(name + "-two-call")
                 tests = chosen.replace("trace-", "tests-", 1)
                 if tests in plan.tests and compiled(plan.objects[tests]):
                     wanted.append(tests)
@@ -504,6 +512,9 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
     for group in plan.groups:
         key, name = group_key(group), f"trace-{_target(group_key(group))}"
         found = [build / n for n in (name, name + "-two-call", name + "-public") if n in wanted and (build / n).is_file()]
+        if found and LIGHTS_HEADER in group and (build / (name + "-two-call")).is_file() and \
+                name + "-two-call" in wanted:
+            programs[key + TWO_CALL] = build / (name + "-two-call")
         if found:
             programs[key] = found[0]
             if found[0].name.endswith("-two-call"):

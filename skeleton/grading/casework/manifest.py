@@ -84,6 +84,10 @@ class TestCase:
     visibility: str
     build: str  # "task": the submission's files of these tasks over the reference; "submission": all its own
     time_limit: float
+    # "two-call": an A1.2 case whose program asks the lights getDirection then getAttenuation
+    # (the reference's two-call direct lighting) whatever interface the submission uses, so
+    # that the pair, which the framework offers beside getAllLightInformation, is graded too.
+    lights_interface: str | None = None
 
 
 @dataclasses.dataclass(frozen=True)
@@ -151,7 +155,7 @@ TOP_KEYS = {"assignment", "comment", "familyAlpha", "confirmAlpha", "confirmComm
 INCLUDED_KEYS = {"comment", "renders", "testCases"}
 DEFAULT_KEYS = {"width", "height", "blockSize", "timeLimitSeconds", "gradingTimeLimitSeconds"}
 REFERENCE_KEYS = {"path": {"spp"}, "photon": {"passes"}}
-CASE_KEYS = {"id", "title", "tasks", "render", "points", "visibility", "build", "timeLimitSeconds"}
+CASE_KEYS = {"id", "title", "tasks", "render", "points", "visibility", "build", "timeLimitSeconds", "lightsInterface"}
 RENDER_KEYS = {"scene", "method", "spp", "passes", "width", "height", "blockSize", "regions", *PHOTON_SETTINGS}
 
 
@@ -246,8 +250,12 @@ def load(assignment_dir: pathlib.Path, *, include_hidden: bool = True) -> Manife
         _require(build in ("task", "submission"), where, f"test case {case_id}: build is 'task' or 'submission'")
         points = entry.get("points")
         _require(isinstance(points, (int, float)) and points >= 0, where, f"test case {case_id}: points >= 0")
+        interface = entry.get("lightsInterface")
+        _require(interface in (None, "two-call") and (interface is None or (build == "task" and tasks == ("A1.2",))),
+                 where, f"test case {case_id}: lightsInterface is 'two-call', for a per-task case of A1.2 alone")
         cases.append(TestCase(case_id, title, tasks, renders[entry["render"]], float(points), entry["visibility"],
-                              build, float(entry.get("timeLimitSeconds", defaults.get("timeLimitSeconds", 120)))))
+                              build, float(entry.get("timeLimitSeconds", defaults.get("timeLimitSeconds", 120))),
+                              interface))
     _require(cases, file, "lists no test cases")
     # The two alphas are stated in the manifest alone (no default here or in compare-images).
     alpha, confirm_alpha = data.get("familyAlpha"), data.get("confirmAlpha")

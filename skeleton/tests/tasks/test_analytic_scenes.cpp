@@ -12,6 +12,11 @@
 
 #include "../support/catch.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
 using namespace caustic;
 
 namespace {
@@ -163,6 +168,44 @@ translate(0, 0.5, 0, scale(0.1, sphere { material = { diffuse = (0.5, 0.5, 0.5);
         // Straight below the occluder, the light subtends less than the sphere's shadow cone.
         REQUIRE(isBlack(testing::sampleLight(light, Vec3(0.0, 0.3, 0.0)).attenuation));
     });
+}
+
+TEST_CASE("A1.2 getDirection then getAttenuation describe one light point, whichever fix (exact)", "[unit][A1.2]")
+{
+    // The pair is called here even where the light has getAllLightInformation (fix b): the
+    // framework offers both interfaces, and whoever calls the pair must get one light point
+    // from it (handouts/assignment.md, section A1.2). The attenuation of the point the
+    // direction leads to is known exactly: Le cos(theta_l) A / d^2, no occluder here.
+    const auto scene = testing::sceneFromText(R"(SBT-raytracer 1.0
+translate(0.2, 1, -0.1, rotate(1, 0, 0, 1.5707963267948966, scale(0.8, 0.5, 1,
+    square { material = { emissive = (3, 2, 1); }; }))))");
+    const auto& light = dynamic_cast<const AreaLight&>(*scene->lights().at(0));
+    const Parallelogram& square = light.square;
+    const std::vector<Vec3> points = {Vec3(0.0, 0.0, 0.0), Vec3(0.9, 0.2, 0.4)};
+    int pairs = 0, mismatched = 0;
+    for (const Vec3& P : points)
+        testing::forEachSample(testing::testSeed(), 2000, [&](long long) {
+            const Vec3 direction = light.getDirection(P);  // first: fix (a) picks the point here
+            const Radiance attenuation = light.getAttenuation(P);
+            const double distance =
+                square.intersect(Ray{P, direction}, 0.0, std::numeric_limits<double>::infinity());
+            ++pairs;
+            if (!std::isfinite(distance)) {
+                ++mismatched;  // the direction does not even lead to the light
+                return;
+            }
+            const double cosLight = -glm::dot(direction, square.normal);
+            const Radiance expected = light.emittedRadiance * (cosLight * square.area() / (distance * distance));
+            for (int c = 0; c < 3; ++c)
+                if (std::abs(attenuation[c] - expected[c]) > 1e-9 * std::max(1.0, expected[c])) {
+                    ++mismatched;
+                    return;
+                }
+        });
+    INFO(mismatched << " of " << pairs << " pairs gave an attenuation that is not the one of the light point their "
+                    << "direction leads to: getDirection and getAttenuation picked different points (the two-call "
+                    << "problem of section A1.2), or the attenuation is not Le cos A / d^2");
+    CHECK(mismatched == 0);
 }
 
 TEST_CASE("lights: a point light gives intensity / d^2 (exact)", "[unit][lights]")
