@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Fairness to fix (a) of A1.2: a submission that keeps the original two-call Light interface
 (tests/alternatives/two-call-lights: lights.h, lights.cpp, direct_lighting.cpp, correct; the
-reference's other student files beside them) earns every point of A1.2, A1.3 and the A1
-end-to-end case. Its A1.2 program is built with the reference's two-call direct_lighting.cpp,
-its direct_lighting.cpp runs over the reference's lights, whose getDirection /
-getAttenuation pair shares one light point, and the end-to-end case runs its own two files
-together.
+reference's other student files beside them) earns every point of A1.2 (both of its
+image cases: through the interface it has, and through the pair), A1.3 and the two A1
+end-to-end cases. Its A1.2 programs are built with the reference's two-call
+direct_lighting.cpp, its direct_lighting.cpp runs over the reference's lights, whose
+getDirection / getAttenuation pair shares one light point, and the end-to-end cases run its
+own two files together.
 
     test_two_call_fix.py --build BUILD --work DIR
 """
@@ -32,7 +33,8 @@ def main() -> int:
     shutil.copytree(ROOT / "reference", submission)
     for path in (ROOT / "tests" / "alternatives" / "two-call-lights").iterdir():
         shutil.copyfile(path, submission / path.name)
-    cases = ["A1.2-soft-shadow", "A1.3-direct-light", "A1-end-to-end"]
+    cases = ["A1.2-soft-shadow", "A1.2-soft-shadow-two-call", "A1.3-direct-light", "A1-end-to-end",
+             "A1-soft-shadow-end-to-end", "A1.2-unit-tests"]
     subprocess.run([str(arguments.build / "bin" / "grade"), "--assignment", str(ROOT / "assignments" / "monte-carlo"),
                     "--submission", str(submission), "--out", str(out), "--quiet", "--cases", *cases], check=True)
     tests = json.loads((out / "results.json").read_text())["tests"]
