@@ -209,7 +209,7 @@ def summarize(rows: list[dict], student: dict, expected: dict, thresholds: dict 
             "first_rejected": sum(int(r.get("firstRejected") or 0) for r in mine),
             "confirmed": sum(int(r.get("firstRejected") or 0) and not int(r["passed"]) for r in mine),
             "kinds": " ".join(f"{k}:{v}" for k, v in sorted(kinds.items())),
-            "power": "; ".join(f"{e['case']}: |z| {e['meanWorstZ']:.1f} sd {e['sdWorstZ']:.1f} vs {e['threshold']:.2f}, "
+            "power": "; ".join(f"{e['case']}: max z {e['meanWorstZ']:.1f} sd {e['sdWorstZ']:.1f} vs {e['threshold']:.2f}, "
                                f"{e['marginSd']:.1f} sd, miss {e['predictedMiss']:.0e}" for e in effects),
             "within_2sd": " ".join(e["case"] for e in effects if e["within2Sd"]),
             # Its own cases' renders are independent: it passes them all with the product.
