@@ -187,8 +187,7 @@ translate(0.2, 1, -0.1, rotate(1, 0, 0, 1.5707963267948966, scale(0.8, 0.5, 1,
         testing::forEachSample(testing::testSeed(), 2000, [&](long long) {
             const Vec3 direction = light.getDirection(P);  // first: fix (a) picks the point here
             const Radiance attenuation = light.getAttenuation(P);
-            const double distance =
-                square.intersect(Ray{P, direction}, 0.0, std::numeric_limits<double>::infinity());
+            const double distance = square.intersect(Ray{P, direction}, 0.0, std::numeric_limits<double>::infinity());
             ++pairs;
             if (!std::isfinite(distance)) {
                 ++mismatched;  // the direction does not even lead to the light
