@@ -199,13 +199,16 @@ class ModeTests:
         # A submission whose children each start a session of their own once took most of the
         # CPU from the gradings beside it (their renders ran past their limits). With a cgroup
         # per run the kernel shares the CPU by run: a correct neighbour's fixed work of 0.5
-        # CPU-seconds takes about 1 s of wall time here beside 40 busy processes, and about
-        # 10 s without (2 cores); 4 s leaves room for the rest of a loaded machine.
+        # CPU-seconds took 0.65 s of wall time here beside 40 busy processes, and 4.9 s with the
+        # groups taken away (bubblewrap, 2 cores; the user mode without them killed it by uid).
+        # The busy run lives 6 s, so an unfair share cannot finish the work within the 3 s
+        # allowed (2/41 of the CPU for 4.5 s is 0.2 CPU-seconds); 3 s leaves room for the rest
+        # of a loaded machine.
         if "CPU shared equally" not in self.sandbox.isolation:
             self.skipTest(f"the CPU is not shared by run here: {self.sandbox.isolation}")
         token = uuid.uuid4().hex  # two runs at once (in one sandbox here: each run has its own group)
         busy = threading.Thread(target=self.run_program, args=("busy-children", token, 40),
-                                kwargs={"limits": Limits(wall_seconds=8, processes=64)})
+                                kwargs={"limits": Limits(wall_seconds=6, processes=64)})
         busy.start()
         try:
             time.sleep(1.5)  # its children are spinning
@@ -216,7 +219,7 @@ class ModeTests:
         finally:
             busy.join()
         self.assertEqual(work.returncode, 0, work.describe())
-        self.assertLess(seconds, 4.0, f"0.5 CPU-seconds of work took {seconds:.1f} s beside 40 busy processes")
+        self.assertLess(seconds, 3.0, f"0.5 CPU-seconds of work took {seconds:.1f} s beside 40 busy processes")
         self.assertNoSurvivors(token)
 
     def test_shared_memory_and_lock_files_are_gone_when_the_sandbox_closes(self):

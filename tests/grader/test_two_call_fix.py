@@ -33,8 +33,9 @@ def main() -> int:
     shutil.copytree(ROOT / "reference", submission)
     for path in (ROOT / "tests" / "alternatives" / "two-call-lights").iterdir():
         shutil.copyfile(path, submission / path.name)
+    # (Its unit tests run in the default suite as the alternative-two-call-lights entries.)
     cases = ["A1.2-soft-shadow", "A1.2-soft-shadow-two-call", "A1.3-direct-light", "A1-end-to-end",
-             "A1-soft-shadow-end-to-end", "A1.2-unit-tests"]
+             "A1-soft-shadow-end-to-end"]
     subprocess.run([str(arguments.build / "bin" / "grade"), "--assignment", str(ROOT / "assignments" / "monte-carlo"),
                     "--submission", str(submission), "--out", str(out), "--quiet", "--cases", *cases], check=True)
     tests = json.loads((out / "results.json").read_text())["tests"]
