@@ -511,10 +511,14 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
         programs["own"] = build / "trace-own"
     for group in plan.groups:
         key, name = group_key(group), f"trace-{_target(group_key(group))}"
-        found = [build / n for n in (name, name + "-two-call", name + "-public") if n in wanted and (build / n).is_file()]
-        if found and LIGHTS_HEADER in group and (build / (name + "-two-call")).is_file() and \
-                name + "-two-call" in wanted:
-            programs[key + TWO_CALL] = build / (name + "-two-call")
+        # The variant the pairing chose comes first in `wanted` (the lights' two-call program
+        # may follow it, for the two-call cases): a chosen program that did not link is no
+        # reason to grade with another variant.
+        chosen = next((n for n in (name, name + "-two-call", name + "-public") if n in wanted), None)
+        found = [build / chosen] if chosen and (build / chosen).is_file() else []
+        two_call = build / (name + "-two-call")
+        if LIGHTS_HEADER in group and two_call.name in wanted and two_call.is_file():
+            programs[key + TWO_CALL] = two_call
         if found:
             programs[key] = found[0]
             if found[0].name.endswith("-two-call"):

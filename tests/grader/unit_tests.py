@@ -37,7 +37,7 @@ STATISTICAL_ATTEMPTS = 3
 REPORT_BYTES = 4 << 20
 MESSAGE_CHARS = 400  # one failure message
 MESSAGES_PER_TEST = 4
-OWN_WORDS = ("(in your own program, all your files, the same test with the same seed says:)")
+OWN_WORDS = "(in your own program, all your files, the same test with the same seed says:)"
 OWN_PASSES = ("(the program graded here links the reference's other files, so its messages are not shown; in your "
               "own program, all your files, the same test with the same seed passes: look at how your files work "
               "together)")
@@ -190,8 +190,9 @@ def _classify(run, task: str, stubs: list, success, messages: list, seed: int, q
     if success is None:
         return TestRun("no report", messages or ["the test case is missing from the test report"], stubs, seconds,
                        seed)
-    if not success:
-        return TestRun("failed", messages or ["failed (Catch2 gave no message)"], stubs, seconds, seed)
+    if not success:  # a sealed run's report is read for its verdict alone: no words of it
+        return TestRun("failed", messages or (["failed (Catch2 gave no message)"] if quote_program else []), stubs,
+                       seconds, seed)
     if run.returncode != 0:
         return TestRun("failed", [f"reported success but the test program {run.describe()}"], stubs, seconds, seed)
     return TestRun("passed", [], stubs, seconds, seed)
@@ -246,7 +247,8 @@ def grade_task(program: pathlib.Path, case: UnitCase, tests: list, grading_seed:
                 own = _run_one(sandbox, work, test, case.task, run.seed, number,
                                round(min(case.time_limit, case.task_time_limit - spent), 1), program="./unit-tests-own")
                 spent += own.seconds
-                run.messages = [OWN_WORDS if own.verdict != "passed" else OWN_PASSES] + own.messages
+                # The sealed run's own lines are the grader's (a crash, a stub), kept before them.
+                run.messages = run.messages + [OWN_WORDS if own.verdict != "passed" else OWN_PASSES] + own.messages
     passed = sum(1 for run in final.values() if run.verdict == "passed")
     total = len(tests)
     not_implemented = any(run.verdict == "not implemented" for run in final.values())
