@@ -39,11 +39,13 @@ add_custom_target(lights-abi ALL DEPENDS "${caustic_grading_dir}/lights-abi-refe
 # submission's). They run in the sandbox's scratch folder, so the scenes they read are found
 # relative to it (CAUSTIC_SOURCE_DIR "."), where the grader copies them.
 file(GLOB caustic_grader_test_sources CONFIGURE_DEPENDS "${caustic_solution_tests}/tasks/*.cpp")
-add_library(grader-test-objects OBJECT ${caustic_grader_test_sources} "${caustic_solution_tests}/support/catch_main.cpp")
+# Their main is the project's own test main (tests/CMakeLists.txt): with Catch2 2 it holds
+# the whole of Catch2, the slowest file of the build, so it is compiled once.
+add_library(grader-test-objects OBJECT ${caustic_grader_test_sources})
 target_link_libraries(grader-test-objects PRIVATE reference-objects Catch2::Catch2 Boost::headers)
 target_compile_definitions(grader-test-objects PRIVATE CAUSTIC_SOURCE_DIR=".")
 file(GENERATE OUTPUT "${caustic_grading_dir}/test-objects.txt"
-     CONTENT "$<JOIN:$<TARGET_OBJECTS:grader-test-objects>,\n>\n")
+     CONTENT "$<JOIN:$<TARGET_OBJECTS:grader-test-objects>;$<TARGET_OBJECTS:caustic_test_main>,\n>\n")
 file(GENERATE OUTPUT "${caustic_grading_dir}/toolchain.json" CONTENT "{
   \"sourceDir\": \"${PROJECT_SOURCE_DIR}\",
   \"binaryDir\": \"${CMAKE_BINARY_DIR}\",
@@ -75,7 +77,7 @@ exec python3 \"${CMAKE_CURRENT_LIST_DIR}/grade.py\" --toolchain \"${caustic_grad
 # grade needs these built (it links the prebuilt objects into submissions).
 add_custom_target(grader ALL)
 add_dependencies(grader trace-reference trace compare-images reference-objects reference-two-call-objects
-                 caustic_core grader-test-objects lights-abi)
+                 caustic_core grader-test-objects caustic_test_main lights-abi)
 
 # ---- Opt-in studies of the grader (tests/docs/grader.md) ----------------------------------
 # Fairness: the reference graded with many seeds (about 45 CPU-seconds a seed).

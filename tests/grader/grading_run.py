@@ -86,6 +86,11 @@ def _render(program: pathlib.Path, case, seed: int, work: pathlib.Path, isolatio
     return result, image, problem
 
 
+def case_group(student, case) -> tuple[str, ...]:
+    """The student files a per-task case takes from the submission (the rest are the reference's)."""
+    return tuple(sorted({f for t in case.tasks for f in student.group_of(t)}, key=student.files.index))
+
+
 def case_steps(toolchain: dict, manifest, case, program: pathlib.Path, scratch: pathlib.Path,
                 isolation: str, threads: int, hide: list, runs: list, sealed: bool = False, label: str = ""):
     """The render and compare steps of evaluate.judge_case for one case: the submission's
@@ -235,8 +240,13 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
             results.add("Build: your files compile with the framework", 0, 0, False, reason +
                         "; nothing could be graded.", "visible", {"kind": "not built"})
         else:
+            groups, test_groups = None, None
+            if arguments.cases:  # build what the chosen cases run, no more
+                groups = {case_group(student, c) for c in cases if c.build == "task"}
+                test_groups = {student.group_of(c.task) for c in unit_cases}
             build = submission_build.build_submission(toolchain, submission, scratch / "build",
-                                                      isolation=arguments.isolation, hide=hide)
+                                                      isolation=arguments.isolation, hide=hide, groups=groups,
+                                                      test_groups=test_groups)
             results.extra["isolation"] = build.isolation
             ok, text = _build_output(build)
             if not build.taken:
@@ -257,8 +267,7 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
             case_dir.mkdir(parents=True)
             case_seed = manifest.case_seed(seed, case)
             extra = {"seed": str(case_seed), "render": case.render.id, "tasks": list(case.tasks)}
-            group = tuple(sorted({f for t in case.tasks for f in student.group_of(t)},
-                                 key=student.files.index)) if case.build == "task" else None
+            group = case_group(student, case) if case.build == "task" else None
             program, note = build.program_for(group, case.lights_interface) if build else (None, None)
             own, _ = build.program_for(None) if build else (None, None)
             sealed = program is not None and program != own  # it links the reference's objects

@@ -167,6 +167,11 @@ def group_key(group: tuple[str, ...]) -> str:
     return "+".join(group)
 
 
+def needed(group: tuple[str, ...], among: set | None) -> bool:
+    """Whether a build asked for `among` (None: every group) makes the group's programs."""
+    return among is None or group in among
+
+
 def _prebuilt_objects(toolchain: dict) -> dict[str, pathlib.Path]:
     """The grader's prebuilt reference objects by source name ("sampling.cpp" -> its object),
     and the two-call direct lighting as TWO_CALL_OBJECT."""
@@ -390,9 +395,14 @@ PROBE_LIMITS = Limits(cpu_seconds=5, wall_seconds=30, memory_bytes=1 << 30, outp
 
 
 def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib.Path,
-                     isolation: str = "auto", hide: list = ()) -> BuildResult:
+                     isolation: str = "auto", hide: list = (), groups: set | None = None,
+                     test_groups: set | None = None) -> BuildResult:
     """`hide`: private_paths(), out of the compiler's reach (an #include of the reference's
-    sources by absolute path would otherwise compile them in) in every mode."""
+    sources by absolute path would otherwise compile them in) in every mode.
+    `groups`, `test_groups`: the groups whose per-task programs, and whose unit-test programs,
+    the grading will run (None: every group). The submission's own program is always built:
+    it decides whether the files compile. A grading of a few cases (`grade --cases`) then
+    compiles no unit test it will not run: they are the build's slowest files."""
     start = time.monotonic()
     skeleton = pathlib.Path(toolchain["skeletonDir"])
     student = StudentFiles.read(skeleton)
@@ -425,6 +435,7 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
     expected = {side: read_fingerprint(pathlib.Path(original[key]).read_text())
                 for side, key in (("reference", "lightsAbiReference"), ("skeleton", "lightsAbiSkeleton"))}
 
+    asked = [g for g in plan.groups if needed(g, groups) or needed(g, test_groups)]  # the groups to make programs of
     mounts = [Mount(stage)]  # the framework, its library, the unit tests' sources and objects, the probe
     notes, failed, limit_messages = [], {}, []
     with Sandbox(mounts, scratch=scratch, mode=isolation, hide=hide) as sandbox:
@@ -454,12 +465,15 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
         own = step(ninja + ["trace-own"], "building your files")
         if not (build / "trace-own").is_file():
             failed["own"] = _trim(own.stdout + own.stderr) or own.describe()
-        own_tests = [p for p in plan.tests if p.startswith("tests-own-")]
+        own_tests = [f"tests-own-{_target(group_key(g))}" for g in plan.groups if needed(g, test_groups)]
+        own_tests = [p for p in own_tests if p in plan.tests]
         test_steps = {}  # test program -> the step that built it (for its error message)
         if "own" not in failed and own_tests:
             result = step(ninja + own_tests, "building the unit tests with your files")
             test_steps.update((p, result) for p in own_tests)
-        step(ninja + ["lights-abi-probe", "public_trace_main"], "building the lights' layout probe")
+        # Every per-task program but the lights' runs trace_main compiled beside the skeleton's lights.h.
+        main = ["public_trace_main"] if any(LIGHTS_HEADER not in g for g in asked) else []
+        step(ninja + ["lights-abi-probe"] + main, "building the lights' layout probe")
         fingerprint = {}
         if (build / "lights-abi-probe").is_file():
             probe = step([str(build / "lights-abi-probe")], "running the lights' layout probe", PROBE_LIMITS)
@@ -470,12 +484,12 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
         public = None
         if not fits.others_own:
             public = step(ninja + [f"public_{_target(f)}" for f in student.files
-                                   if f.endswith(".cpp") and f != LIGHTS_SOURCE],
+                                   if f.endswith(".cpp") and f != LIGHTS_SOURCE and any(f in g for g in asked)],
                           "building your files beside the skeleton's lights.h")
 
         # Which per-task programs to link: those whose own objects all compiled.
         wanted = []
-        for group in plan.groups:
+        for group in asked:
             name = f"trace-{_target(group_key(group))}"
             if LIGHTS_HEADER in group:
                 chosen = {"one-call": name, "two-call": name + "-two-call"}.get(fits.lights)
@@ -486,7 +500,7 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
                 if chosen == name and LIGHTS_HEADER in group:  # the pair too, for the two-call cases
                     wanted.append(name + "-two-call")
                 tests = chosen.replace("trace-", "tests-", 1)
-                if tests in plan.tests and compiled(plan.objects[tests]):
+                if needed(group, test_groups) and tests in plan.tests and compiled(plan.objects[tests]):
                     wanted.append(tests)
         # Step 2, link: the reference's objects come in now, and leave before anything runs.
         if wanted:
@@ -509,7 +523,7 @@ def build_submission(toolchain: dict, submission: pathlib.Path, scratch: pathlib
     programs = {}
     if (build / "trace-own").is_file():
         programs["own"] = build / "trace-own"
-    for group in plan.groups:
+    for group in asked:  # a group not asked for has no program, and nothing to explain
         key, name = group_key(group), f"trace-{_target(group_key(group))}"
         # The variant the pairing chose comes first in `wanted` (the lights' two-call program
         # may follow it, for the two-call cases): a chosen program that did not link is no

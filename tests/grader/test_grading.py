@@ -212,8 +212,12 @@ def plant_hostile_names(folder: pathlib.Path):
 class RobustnessTests(unittest.TestCase):
     def test_results_json_is_valid_after_the_grader_is_killed(self):
         out = fresh("killed")
+        # The image cases only: no unit test is built, and the skeleton's cases end at once,
+        # so many results.json writes come and go while the poll below reads them.
+        image_cases = [c["id"] for c in json.loads((ASSIGNMENT / "grading.json").read_text())["testCases"]]
         process = subprocess.Popen([str(BUILD / "bin" / "grade"), "--assignment", str(ASSIGNMENT), "--submission",
-                                    "skeleton", "--out", str(out), "--quiet"], start_new_session=True)
+                                    "skeleton", "--out", str(out), "--quiet", "--cases", *image_cases],
+                                   start_new_session=True)
         deadline = time.monotonic() + 900
         finished = 0
         while time.monotonic() < deadline and process.poll() is None:
@@ -244,7 +248,8 @@ class RobustnessTests(unittest.TestCase):
         (broken / "sampling.cpp").write_text((broken / "sampling.cpp").read_text() + "\nthis is not C++;\n")
         grade("--batch", str(batch / "in"), "--out", str(batch / "out"), "--jobs", "2", "--cases",
               "A1.1-diffuse-box", "A1.2-soft-shadow")
-        rows = {row["name"]: row for row in csv.DictReader(open(batch / "out" / "summary.csv"))}
+        with open(batch / "out" / "summary.csv") as summary:
+            rows = {row["name"]: row for row in csv.DictReader(summary)}
         self.assertEqual(set(rows), {"alice", "bob-empty", "carol-compile-error"})
         self.assertEqual(float(rows["alice"]["score"]), float(rows["alice"]["max"]))
         alice_build = load(batch / "out" / "alice")["tests"][0]["output"]

@@ -154,7 +154,7 @@ class PairingTests(unittest.TestCase):
 class LiveTests(unittest.TestCase):
     """Builds (about a minute each on a free core), in the isolation mode grade would use."""
 
-    def build(self, name: str, edit) -> submission_build.BuildResult:
+    def build(self, name: str, edit, groups=None, test_groups=None) -> submission_build.BuildResult:
         submission = WORK / "live" / name
         shutil.rmtree(submission, ignore_errors=True)
         shutil.copytree(ROOT / "reference", submission)
@@ -166,7 +166,8 @@ class LiveTests(unittest.TestCase):
         from casework import manifest as manifest_module
         from private_paths import private_paths
         hide = private_paths(toolchain(), manifest_module.load(ROOT / "assignments" / "monte-carlo"))
-        return submission_build.build_submission(toolchain(), submission, scratch / "build", hide=hide)
+        return submission_build.build_submission(toolchain(), submission, scratch / "build", hide=hide,
+                                                 groups=groups, test_groups=test_groups)
 
     def test_an_incbin_of_the_reference_s_objects_finds_none_of_them(self):
         objects = pathlib.Path(toolchain()["referenceObjects"]).read_text().split()
@@ -194,16 +195,20 @@ class LiveTests(unittest.TestCase):
             self.assertEqual(text.count(anchor), 1)
             path.write_text(text.replace(anchor, "    const double planted = 0.0;  // moves square\n" + anchor))
 
-        result = self.build("moved-member", plant)
+        # The two programs asserted below, no unit test (the build then compiles what they need).
+        lights, sampling = ("lights.h", "lights.cpp"), ("sampling.cpp",)
+        result = self.build("moved-member", plant, groups={lights, sampling}, test_groups=set())
         self.assertNotIn("own", result.failed)
         key = "lights.h+lights.cpp"
         self.assertIn(key, result.failed)
         self.assertIn("offset AreaLight.square", result.failed[key])
-        program, note = result.program_for(("lights.h", "lights.cpp"))
+        program, note = result.program_for(lights)
         self.assertEqual(program.name, "trace-own")
         self.assertIn("all your own files", note)
         # The other tasks: their files compiled against the skeleton's lights.h instead.
         self.assertEqual(result.programs["sampling.cpp"].name, "trace-sampling_cpp-public")
+        self.assertNotIn("optics.cpp", result.programs, "a program not asked for was built")
+        self.assertEqual(result.test_programs, {}, "no unit test was asked for")
 
 
 def main():
