@@ -83,14 +83,14 @@ add_dependencies(grader trace-reference trace compare-images reference-objects r
 # Fairness: the reference graded with many seeds (about 45 CPU-seconds a seed).
 set(CAUSTIC_FAIRNESS_SEEDS 200 CACHE STRING "grading seeds of the fairness study")
 add_custom_target(fairness-study
-  COMMAND Python3::Interpreter "${CMAKE_CURRENT_LIST_DIR}/fairness_study.py"
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_LIST_DIR}/studies/fairness_study.py"
           --toolchain "${caustic_grading_dir}/toolchain.json" --assignment "${PROJECT_SOURCE_DIR}/assignments/monte-carlo"
           --seeds ${CAUSTIC_FAIRNESS_SEEDS} --jobs 2 --out "${CMAKE_BINARY_DIR}/fairness-study"
   USES_TERMINAL COMMENT "Fairness study: the reference graded with ${CAUSTIC_FAIRNESS_SEEDS} seeds")
 add_dependencies(fairness-study grader)
 
 # ---- The statistics' own unit tests --------------------------------------------------------
-add_executable(grading-statistics-unit "${CMAKE_CURRENT_LIST_DIR}/test_image_statistics.cpp")
+add_executable(grading-statistics-unit "${CMAKE_CURRENT_LIST_DIR}/tests/test_image_statistics.cpp")
 target_link_libraries(grading-statistics-unit PRIVATE caustic_test_main caustic_grading)
 set_target_properties(grading-statistics-unit PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests")
 catch_discover_tests(grading-statistics-unit TEST_PREFIX "grading-statistics-unit: " EXTRA_ARGS ${CAUSTIC_CATCH2_NO_MATCH_FAILS}

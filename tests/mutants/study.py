@@ -42,6 +42,7 @@ HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(ROOT / "tests" / "grader"))
+sys.path.insert(0, str(ROOT / "tests" / "grader" / "studies"))
 sys.path.insert(0, str(ROOT / "skeleton" / "grading"))
 from proportion_interval import clopper_pearson  # noqa: E402
 

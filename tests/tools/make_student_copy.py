@@ -4,7 +4,7 @@
     python3 tests/tools/make_student_copy.py OUT        (OUT must not exist, or be empty)
 
 The hidden and after-due-date cases, their scenes and references live in tests/grader/hidden/,
-so nothing of them is copied (tests/grader/test_hidden_cases.py checks that); build trees,
+so nothing of them is copied (tests/grader/tests/test_hidden_cases.py checks that); build trees,
 out/ folders and Python caches are left behind. The copy is what the student-copy test
 (tests/tools/build_skeleton_standalone.py) builds and checks, so a copy made here is one that
 test has seen work. Zip OUT for the course page, or push it to the students' template repository.

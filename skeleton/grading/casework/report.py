@@ -31,7 +31,7 @@ pre { background: #f6f6f6; padding: .6em; overflow-x: auto; font-size: .85em; wh
 """
 
 
-# For a browser test (tests/grader/test_report_browser.py): once loaded, the page records on
+# For a browser test (tests/grader/tests/test_report_browser.py): once loaded, the page records on
 # <body> how many pictures failed to decode and how many test cases it shows.
 CHECK_SCRIPT = ("<script>addEventListener('load', () => { const broken = [...document.images].filter("
                 "i => !(i.complete && i.naturalWidth > 0)).length; document.body.dataset.brokenImages = broken; "

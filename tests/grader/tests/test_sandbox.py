@@ -4,7 +4,7 @@ machine offers (bubblewrap; the unprivileged user where it runs as root; limits 
 
     python3 test_sandbox.py [--work DIR] [unittest arguments, e.g. BubblewrapTests]
 
-Each mode's class builds tests/grader/sandbox_misbehave.cpp inside its own sandbox (the
+Each mode's class builds tests/grader/tests/sandbox_misbehave.cpp inside its own sandbox (the
 "normal run" test: the compiler works there), then runs it misbehaving. unittest, not
 pytest: Debian's python3 has no pytest. A mode this machine lacks is skipped, saying why.
 """
@@ -24,7 +24,7 @@ from unittest import mock
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE))
+import project_paths  # noqa: E402  (puts the grader and casework on sys.path)
 from sandbox import GraderInterrupted, Limits, Mount, RunResult, Sandbox, SandboxError, protect, read_output  # noqa: E402
 from private_paths import private_paths  # noqa: E402
 from sandbox_users import reachable_folder  # noqa: E402
@@ -342,7 +342,7 @@ class BubblewrapTests(ModeTests, unittest.TestCase):
             path.chmod(0o755)
         with Sandbox([Mount(visible)], self.scratch, mode="bubblewrap", hide=[visible / "hidden"]) as sandbox:
             result = self.run_program("read", visible / "scene.ray", visible / "hidden" / "case.exr",
-                                      HERE / "sandbox.py", sandbox=sandbox)
+                                      project_paths.GRADER / "sandbox.py", sandbox=sandbox)
         self.assertIn("scene.ray: readable", result.stdout)
         self.assertIn("case.exr: not readable", result.stdout)
         self.assertIn("sandbox.py: not readable", result.stdout)  # the repository is not mounted

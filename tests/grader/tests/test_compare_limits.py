@@ -18,8 +18,8 @@ import struct
 import sys
 import unittest
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "skeleton" / "grading"))
+import project_paths  # noqa: E402  (puts the grader and casework on sys.path)
+ROOT = project_paths.ROOT
 from casework import evaluate  # noqa: E402
 
 REFERENCES = ROOT / "assignments" / "monte-carlo" / "references" / "grading"

@@ -25,10 +25,8 @@ import sys
 import tempfile
 import unittest
 
-HERE = pathlib.Path(__file__).resolve().parent
-ROOT = HERE.parents[1]
-sys.path.insert(0, str(HERE))
-sys.path.insert(0, str(ROOT / "skeleton" / "grading"))
+import project_paths  # noqa: E402  (puts the grader and casework on sys.path)
+ROOT = project_paths.ROOT
 import submission_build  # noqa: E402
 from casework.student_files import StudentFiles  # noqa: E402
 

@@ -30,9 +30,10 @@ import sys
 import tempfile
 import time
 
-HERE = pathlib.Path(__file__).resolve().parent
+HERE = pathlib.Path(__file__).resolve().parent  # tests/grader/studies: beside the grader it measures
 sys.path.insert(0, str(HERE))
-sys.path.insert(0, str(HERE.parents[1] / "skeleton" / "grading"))
+sys.path.insert(0, str(HERE.parent))
+sys.path.insert(0, str(HERE.parents[2] / "skeleton" / "grading"))
 from proportion_interval import clopper_pearson, normal_two_sided_tail  # noqa: E402
 from casework import evaluate, manifest as manifest_module, reference_files  # noqa: E402
 import submission_build  # noqa: E402

@@ -12,8 +12,8 @@ import sys
 import tempfile
 import unittest
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "skeleton" / "grading"))
+import project_paths  # noqa: E402  (puts the grader and casework on sys.path)
+ROOT = project_paths.ROOT
 from casework import evaluate, manifest as manifest_module  # noqa: E402
 
 ASSIGNMENT = ROOT / "assignments" / "monte-carlo"

@@ -1,5 +1,5 @@
 // sandbox_misbehave.cpp: one small program with every misbehaviour the sandbox must contain
-// (tests/grader/test_sandbox.py builds it inside the sandbox and runs it there).
+// (tests/grader/tests/test_sandbox.py builds it inside the sandbox and runs it there).
 //
 //   sandbox_misbehave hello | exit N | segfault | abort | throw | spin | sleep | ignore-term
 //   sandbox_misbehave allocate | flood | big-file PATH | many-files | fork-bomb TOKEN | orphan TOKEN [stay]

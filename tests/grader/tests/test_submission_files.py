@@ -18,14 +18,12 @@ import sys
 import time
 import unittest
 
-HERE = pathlib.Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE))
-sys.path.insert(0, str(HERE.parents[1] / "skeleton" / "grading"))
+import project_paths  # noqa: E402  (puts the grader and casework on sys.path)
 import submission_files  # noqa: E402
 from submission_build import StudentFiles  # noqa: E402
 
 WORK = None
-STUDENT = StudentFiles.read(HERE.parents[1] / "skeleton")
+STUDENT = StudentFiles.read(project_paths.ROOT / "skeleton")
 
 
 def fresh(name: str) -> pathlib.Path:

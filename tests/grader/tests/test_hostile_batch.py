@@ -33,9 +33,8 @@ import time
 import unittest
 
 HERE = pathlib.Path(__file__).resolve().parent
-ROOT = HERE.parents[1]
-sys.path.insert(0, str(HERE / "fixtures"))
-sys.path.insert(0, str(HERE))
+import project_paths  # noqa: E402  (puts the grader and casework on sys.path)
+ROOT = project_paths.ROOT
 import bad_submissions  # noqa: E402
 from casework.student_files import StudentFiles  # noqa: E402  (bad_submissions put skeleton/grading on the path)
 

@@ -29,8 +29,8 @@ import subprocess
 import sys
 import tempfile
 
-HERE = pathlib.Path(__file__).resolve().parent
-ROOT = HERE.parents[1]
+HERE = pathlib.Path(__file__).resolve().parent  # tests/grader/studies
+ROOT = HERE.parents[2]
 sys.path.insert(0, str(ROOT / "skeleton" / "grading"))
 from casework import manifest as manifest_module  # noqa: E402
 

@@ -11,7 +11,7 @@ import tempfile
 import unittest
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+import project_paths  # noqa: E402  (puts the grader and casework on sys.path)
 from cpu_quota import usable_cpus  # noqa: E402
 
 WORK = None  # --work: the build tree's folder for these tests

@@ -16,9 +16,8 @@ import pathlib
 import sys
 import unittest
 
-HERE = pathlib.Path(__file__).resolve().parent
-ROOT = HERE.parents[1]
-sys.path.insert(0, str(ROOT / "skeleton" / "grading"))
+import project_paths  # noqa: E402  (puts the grader and casework on sys.path)
+ROOT = project_paths.ROOT
 from casework import manifest as manifest_module, reference_files  # noqa: E402
 
 ASSIGNMENT = ROOT / "assignments" / "monte-carlo"

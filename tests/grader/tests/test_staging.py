@@ -13,7 +13,7 @@ import tempfile
 import unittest
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+import project_paths  # noqa: E402  (puts the grader and casework on sys.path)
 from sandbox_users import unreachable  # noqa: E402
 from staging import stage_toolchain  # noqa: E402
 

@@ -25,7 +25,8 @@ import sys
 import time
 import unittest
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+import project_paths  # noqa: E402  (puts the grader and casework on sys.path)
+ROOT = project_paths.ROOT
 ASSIGNMENT = ROOT / "assignments" / "monte-carlo"
 BUILD: pathlib.Path
 WORK: pathlib.Path

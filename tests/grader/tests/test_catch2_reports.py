@@ -19,12 +19,10 @@ import pathlib
 import sys
 import unittest
 
-HERE = pathlib.Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE))
-sys.path.insert(0, str(HERE.parents[1] / "skeleton" / "grading"))
+import project_paths  # noqa: E402  (puts the grader and casework on sys.path)
 import unit_tests  # noqa: E402
 
-REPORTS = HERE / "fixtures" / "catch2-reports"
+REPORTS = project_paths.FIXTURES / "catch2-reports"
 VERSIONS = ("2.13.10", "3.7.1")
 EXPECTED = {
     "passes": ("A1.1 passes, with [brackets]", True, []),
