@@ -15,7 +15,6 @@ unit_tests.catch_spec does:
     TEST_CASE("A1.1 fails", "[A1.1][unit]") { INFO("the info line"); int x = 3; CHECK(x == 4); ... }
     TEST_CASE("A1.1 throws", "[A1.1]") { throw std::runtime_error("boom"); }
 """
-import pathlib
 import sys
 import unittest
 

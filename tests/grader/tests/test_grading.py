@@ -11,7 +11,6 @@ reference: the manifest's family-wise rate is 0.1%, measured in tests/docs/grade
 """
 from __future__ import annotations
 
-import argparse
 import csv
 import json
 import os
@@ -365,12 +364,9 @@ def private_files() -> list:
 
 def main():
     global BUILD, WORK
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--build", required=True, type=pathlib.Path)
-    parser.add_argument("--work", required=True, type=pathlib.Path)
-    arguments, rest = parser.parse_known_args()
-    BUILD, WORK = arguments.build.resolve(), arguments.work.resolve()
-    unittest.main(argv=[sys.argv[0]] + rest, verbosity=2)
+    folders = project_paths.command_line_folders("build", "work")
+    BUILD, WORK = folders["build"], folders["work"]
+    unittest.main(verbosity=2)
 
 
 if __name__ == "__main__":

@@ -7,9 +7,7 @@ Grades the reference on three cases, opens OUT/report.html in headless Chromium 
 `chromium`; opt-in: label `browser`, skipped with status 77 when Chromium is missing), reads
 back what the page's own check recorded after loading, and saves a screenshot.
 """
-import argparse
 import json
-import pathlib
 import re
 import shutil
 import subprocess
@@ -20,17 +18,14 @@ ROOT = project_paths.ROOT
 
 
 def main() -> int:
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--build", required=True, type=pathlib.Path)
-    parser.add_argument("--work", required=True, type=pathlib.Path)
-    arguments = parser.parse_args()
+    folders = project_paths.command_line_folders("build", "work")
     chromium = shutil.which("chromium") or shutil.which("chromium-browser")
     if not chromium:
         print("skipped: no chromium (apt-get install chromium)")
         return 77
-    out = arguments.work / "report"
+    out = folders["work"] / "report"
     shutil.rmtree(out, ignore_errors=True)
-    subprocess.run([str(arguments.build / "bin" / "grade"), "--assignment", str(ROOT / "assignments" / "monte-carlo"),
+    subprocess.run([str(folders["build"] / "bin" / "grade"), "--assignment", str(ROOT / "assignments" / "monte-carlo"),
                     "--submission", "reference", "--out", str(out), "--quiet", "--cases", "A1.2-soft-shadow",
                     "A2.3-glass-caustic", "A1-end-to-end"], check=True)
     expected = len(json.loads((out / "results.json").read_text())["tests"])

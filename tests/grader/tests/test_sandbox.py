@@ -436,11 +436,7 @@ class DescribeTests(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    if "--work" in sys.argv:
-        index = sys.argv.index("--work")
-        WORK = os.path.abspath(sys.argv[index + 1])
-        os.makedirs(WORK, exist_ok=True)
-        del sys.argv[index:index + 2]
+    WORK = project_paths.command_line_folders("work", required=False).get("work")
     outcome = unittest.main(exit=False).result
     if not outcome.wasSuccessful():
         sys.exit(1)

@@ -15,7 +15,6 @@ ReferenceTests: its Build test names no fallback).
 """
 from __future__ import annotations
 
-import argparse
 import json
 import pathlib
 import re
@@ -211,13 +210,9 @@ class LiveTests(unittest.TestCase):
 
 def main():
     global BUILD, WORK
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--build", required=True, type=pathlib.Path)
-    parser.add_argument("--work", required=True, type=pathlib.Path)
-    arguments, rest = parser.parse_known_args()
-    BUILD, WORK = arguments.build.resolve(), arguments.work.resolve()
-    WORK.mkdir(parents=True, exist_ok=True)
-    unittest.main(argv=[sys.argv[0]] + rest, verbosity=2)
+    folders = project_paths.command_line_folders("build", "work")
+    BUILD, WORK = folders["build"], folders["work"]
+    unittest.main(verbosity=2)
 
 
 if __name__ == "__main__":

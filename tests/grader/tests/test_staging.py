@@ -115,9 +115,5 @@ class StageToolchainTests(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    if "--work" in sys.argv:
-        index = sys.argv.index("--work")
-        WORK = Path(sys.argv[index + 1]).absolute()
-        WORK.mkdir(parents=True, exist_ok=True)
-        del sys.argv[index:index + 2]
+    WORK = project_paths.command_line_folders("work", required=False).get("work")
     unittest.main(verbosity=2)

@@ -10,9 +10,7 @@ own two files together.
 
     test_two_call_fix.py --build BUILD --work DIR
 """
-import argparse
 import json
-import pathlib
 import shutil
 import subprocess
 import sys
@@ -22,11 +20,8 @@ ROOT = project_paths.ROOT
 
 
 def main() -> int:
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--build", required=True, type=pathlib.Path)
-    parser.add_argument("--work", required=True, type=pathlib.Path)
-    arguments = parser.parse_args()
-    out, submission = arguments.work / "two-call", arguments.work / "two-call-submission"
+    folders = project_paths.command_line_folders("build", "work")
+    out, submission = folders["work"] / "two-call", folders["work"] / "two-call-submission"
     shutil.rmtree(out, ignore_errors=True)
     shutil.rmtree(submission, ignore_errors=True)
     # A whole submission: the alternative's files over the reference's (a missing file
@@ -37,7 +32,7 @@ def main() -> int:
     # (Its unit tests run in the default suite as the alternative-two-call-lights entries.)
     cases = ["A1.2-soft-shadow", "A1.2-soft-shadow-two-call", "A1.3-direct-light", "A1-end-to-end",
              "A1-soft-shadow-end-to-end"]
-    subprocess.run([str(arguments.build / "bin" / "grade"), "--assignment", str(ROOT / "assignments" / "monte-carlo"),
+    subprocess.run([str(folders["build"] / "bin" / "grade"), "--assignment", str(ROOT / "assignments" / "monte-carlo"),
                     "--submission", str(submission), "--out", str(out), "--quiet", "--cases", *cases], check=True)
     tests = json.loads((out / "results.json").read_text())["tests"]
     failed = [f"{t['name']}: {t['output'][:400]}" for t in tests if t["status"] != "passed"]
