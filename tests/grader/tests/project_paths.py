@@ -4,6 +4,7 @@ Every test here imports it first (it lies beside them, so `python3 tests/grader/
 finds it), which puts the grader's modules (tests/grader/), its studies and the casework
 package that the student's self-check shares (skeleton/grading/) on sys.path.
 """
+import argparse
 import pathlib
 import sys
 
@@ -20,8 +21,6 @@ for _folder in (STUDIES, FIXTURES, ROOT / "skeleton" / "grading", GRADER):
 def command_line_folders(*names: str, required: bool = True) -> dict:
     """The folders a test is given as `--NAME DIR` (ctest passes --build and --work), resolved,
     the work folder made; they are taken out of sys.argv, which keeps what unittest reads."""
-    import argparse  # here: most importers only want the paths above
-
     parser = argparse.ArgumentParser(add_help=False)
     for name in names:
         parser.add_argument(f"--{name}", required=required, type=pathlib.Path)

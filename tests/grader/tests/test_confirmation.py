@@ -131,7 +131,6 @@ class ConfirmationTests(unittest.TestCase):
         self.assertEqual(len(steps.seeds), 1)
 
     def test_a_task_s_unit_test_points_need_one_of_its_own_visible_image_cases_passed(self):
-        sys.path.insert(0, str(ROOT / "tests" / "grader"))
         import unit_tests
 
         def entry(score=1.0):

@@ -110,8 +110,6 @@ def unit_cases(document: dict) -> dict:
 
 
 def expected_unit_tasks() -> set:
-    sys.path.insert(0, str(ROOT / "tests" / "grader"))
-    sys.path.insert(0, str(ROOT / "skeleton" / "grading"))
     import submission_build
     return set(submission_build.unit_tests(ROOT / "skeleton" / "tests"))
 
@@ -214,7 +212,8 @@ class RobustnessTests(unittest.TestCase):
         out = fresh("killed")
         # The image cases only: no unit test is built, and the skeleton's cases end at once,
         # so many results.json writes come and go while the poll below reads them.
-        image_cases = [c["id"] for c in json.loads((ASSIGNMENT / "grading.json").read_text())["testCases"]]
+        from casework import manifest as manifest_module
+        image_cases = [case.id for case in manifest_module.load(ASSIGNMENT).cases]
         process = subprocess.Popen([str(BUILD / "bin" / "grade"), "--assignment", str(ASSIGNMENT), "--submission",
                                     "skeleton", "--out", str(out), "--quiet", "--cases", *image_cases],
                                    start_new_session=True)
@@ -298,8 +297,6 @@ class IsolationTests(unittest.TestCase):
     private_paths.py hidden, so it reads none of them and still scores full marks."""
 
     def grade_in(self, mode: str) -> tuple[dict, pathlib.Path]:
-        sys.path.insert(0, str(ROOT / "tests" / "grader"))
-        sys.path.insert(0, str(ROOT / "tests" / "grader" / "fixtures"))
         import bad_submissions
         from sandbox import Sandbox, SandboxError
         from sandbox_users import reachable_folder
@@ -354,8 +351,6 @@ class IsolationTests(unittest.TestCase):
 
 
 def private_files() -> list:
-    sys.path.insert(0, str(ROOT / "tests" / "grader"))
-    sys.path.insert(0, str(ROOT / "skeleton" / "grading"))
     from casework import manifest as manifest_module
     from private_paths import private_paths
     toolchain = json.loads((BUILD / "grading" / "toolchain.json").read_text())

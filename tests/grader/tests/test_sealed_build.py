@@ -159,7 +159,6 @@ class LiveTests(unittest.TestCase):
         scratch = pathlib.Path(tempfile.mkdtemp(prefix="caustic-sealed-"))
         scratch.chmod(0o711)
         self.addCleanup(subprocess.run, ["rm", "-rf", str(scratch)])
-        sys.path.insert(0, str(ROOT / "skeleton" / "grading"))
         from casework import manifest as manifest_module
         from private_paths import private_paths
         hide = private_paths(toolchain(), manifest_module.load(ROOT / "assignments" / "monte-carlo"))
