@@ -12,25 +12,27 @@ compares the image with the shipped reference using build/bin/compare-images (th
 program and thresholds the grader uses) and writes out/public-tests/report.html (pictures
 of where and how your image differs) and results.json. As in the grader, a case whose image
 is rejected is rendered once more with fresh seeds, and fails only if that second image is
-rejected again in one of the same tests (casework/evaluate.py, judge_case): chance does
-not repeat itself, a bug does. One difference from the grader:
-here every case is rendered with all of your files, while the grader builds each task's
-cases with the reference's files for the other tasks. So a bug in A1.1 fails the A1.5
-cases here too; fix the earliest failing task first. The end-to-end cases are the same.
+rejected again in one of the same tests (casework/case_loop.py, the grader's own loop):
+chance does not repeat itself, a bug does. One difference from the grader: here every
+case is rendered with all of your files, while the grader builds each task's cases with
+the reference's files for the other tasks. So a case here fails when any task its render
+runs is wrong, often an earlier-numbered one than the task with the bug: run the per-task
+tests of each failing case's task (ctest --test-dir build -R A1.3) and start with a task
+whose own tests fail (../handouts/faq.md, "Checking your work"). The end-to-end cases are
+the same.
 """
 from __future__ import annotations
 
 import argparse
 import pathlib
-import shutil
 import subprocess
 import sys
 import time
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from casework import evaluate, manifest as manifest_module, report  # noqa: E402
+from casework import case_loop, evaluate, manifest as manifest_module, report  # noqa: E402
 from casework.progress import ProgressLine  # noqa: E402
-from casework.reference_files import StaleReference, files_of, verify  # noqa: E402
+from casework.reference_files import StaleReference, verify  # noqa: E402
 from casework.results import Results  # noqa: E402
 
 SKELETON = pathlib.Path(__file__).resolve().parents[1]
@@ -69,21 +71,17 @@ def main(argv=None) -> int:
     case_dirs = {}
     progress = ProgressLine(len(cases), "test case", enabled=not arguments.quiet)
     start = time.monotonic()
-    for index, case in enumerate(cases):
-        progress.update(index, case.id)
-        case_start = time.monotonic()
+    for case in cases:
         try:
             verify(manifest, case.render, fix="the shipped reference does not match its scene or the "
                            "manifest: get a fresh copy of assignments/ from the course")
         except StaleReference as error:
             print(f"check_public: {error}", file=sys.stderr)
             return 2
-        case_dir = out / "cases" / case.id
-        shutil.rmtree(case_dir, ignore_errors=True)
-        case_dir.mkdir(parents=True)
-        case_seed = manifest.case_seed(seed, case)
-        exr, stats = files_of(manifest, case.render)
 
+    def steps(case):
+        """How an image is made here: your build's trace, run directly (the grader runs it in
+        a sandbox); the comparison is the grader's own."""
         def render(render_seed: int, folder: pathlib.Path):
             image = folder / "render.exr"
             try:
@@ -98,20 +96,16 @@ def main(argv=None) -> int:
                                                  [run.stderr.strip()[-1500:]])
             return image, None
 
-        def compare_image(image: pathlib.Path, folder: pathlib.Path, first):
-            return evaluate.run_compare(str(compare), stats, exr, image, case.render.units, manifest.case_alpha(),
-                                        folder,
-                                        confirm=(first, manifest.confirm_alpha) if first else None,
-                                        replay_floor=manifest.replay_floor)
+        return render, case_loop.compare_step(str(compare), manifest, case)
 
-        # The grader's own steps (casework/evaluate.py): a rejected case is rendered again
-        # with fresh seeds and fails only if the second render confirms the first.
-        verdict = evaluate.judge_case(case, (case_seed, manifest.confirm_seed(seed, case)), case_dir, render,
-                                      compare_image)
-        case_dirs[case.title] = case_dir
+    # The grader's own loop (casework/case_loop.py): a rejected case is rendered again with
+    # fresh seeds and fails only if the second render confirms the first.
+    for graded in case_loop.grade_cases(manifest, cases, seed, out, steps, progress):
+        case, verdict = graded.case, graded.verdict
+        case_dirs[case.title] = graded.folder
         results.add(case.title, case.points if verdict.passed else 0.0, case.points, verdict.passed,
                     "\n".join([verdict.summary] + verdict.details), case.visibility,
-                    {"kind": verdict.kind, "seed": str(case_seed), "seconds": round(time.monotonic() - case_start, 2),
+                    {"kind": verdict.kind, "seed": str(graded.seed), "seconds": round(graded.seconds, 2),
                      "statistics": verdict.statistics})
         results.seconds = time.monotonic() - start
         results.write()

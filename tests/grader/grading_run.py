@@ -17,7 +17,7 @@ import sys
 import tempfile
 import time
 
-from casework import evaluate, reference_files, report
+from casework import case_loop, evaluate, reference_files, report
 from casework.progress import ProgressLine
 from casework.results import Results
 import sealed_cases
@@ -92,13 +92,12 @@ def case_group(student, case) -> tuple[str, ...]:
 
 
 def case_steps(toolchain: dict, manifest, case, program: pathlib.Path, scratch: pathlib.Path,
-                isolation: str, threads: int, hide: list, runs: list, sealed: bool = False, label: str = ""):
-    """The render and compare steps of evaluate.judge_case for one case: the submission's
-    program in the sandbox, the grader's compare-images outside it. Each RunResult is
-    appended to `runs` (the first render, then the second when one is needed). `sealed`: the
-    program holds the reference's code (sealed_cases.py), so nothing it printed is quoted.
-    Public: the fairness study grades its cases with these same steps."""
-    exr, stats = reference_files.files_of(manifest, case.render)
+               isolation: str, threads: int, hide: list, runs: list, sealed: bool = False, label: str = ""):
+    """(render, compare) for casework.case_loop: the submission's program in the sandbox,
+    the grader's compare-images outside it. Each RunResult is appended to `runs` (the first
+    render, then the second when one is needed). `sealed`: the program holds the
+    reference's code (sealed_cases.py), so nothing it printed is quoted. Public: the
+    fairness study grades its cases with these same steps."""
 
     def render(seed: int, folder: pathlib.Path):
         work = scratch / "runs" / (case.id + label if not runs else f"{case.id}{label}-confirmation")
@@ -111,13 +110,7 @@ def case_steps(toolchain: dict, manifest, case, program: pathlib.Path, scratch: 
         shutil.move(str(image), folder / "render.exr")
         return folder / "render.exr", None
 
-    def compare(image: pathlib.Path, folder: pathlib.Path, first: pathlib.Path | None) -> dict:
-        return evaluate.run_compare(toolchain["compareImages"], stats, exr, image, case.render.units,
-                                    manifest.case_alpha(), folder,
-                                    confirm=(first, manifest.confirm_alpha) if first else None,
-                                    replay_floor=manifest.replay_floor)
-
-    return render, compare
+    return render, case_loop.compare_step(toolchain["compareImages"], manifest, case)
 
 
 def _case_output(verdict, note: str | None, run, sealed: bool = False) -> str:
@@ -258,39 +251,36 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
         # container's CPU quota allows (cpu_quota.py), not a thread per host core.
         threads = 1 if getattr(arguments, "jobs", 1) > 1 else usable_cpus()
         bound = TimeBound(start, time_bound_seconds(manifest, arguments))
-        cases_done = {}
-        for index, case in enumerate(cases):
-            progress.update(index + 1, case.id)
-            case_start = time.monotonic()
-            case_dir = out / "cases" / case.id
-            shutil.rmtree(case_dir, ignore_errors=True)
-            case_dir.mkdir(parents=True)
-            case_seed = manifest.case_seed(seed, case)
-            extra = {"seed": str(case_seed), "render": case.render.id, "tasks": list(case.tasks)}
+        cases_done, plans = {}, {}
+
+        def steps(case):
+            """Which program renders the case, or why none can."""
             group = case_group(student, case) if case.build == "task" else None
             program, note = build.program_for(group, case.lights_interface) if build else (None, None)
             own, _ = build.program_for(None) if build else (None, None)
-            sealed = program is not None and program != own  # it links the reference's objects
-            runs = []
+            plan = plans[case.id] = dict(note=note, own=own, runs=[],
+                                         sealed=program is not None and program != own)  # it links reference objects
             if bound.reached(results):
-                verdict = evaluate.failed_run("time bound", f"not graded: {bound.reason()}", [])
-            elif program is None:
+                return evaluate.failed_run("time bound", f"not graded: {bound.reason()}", [])
+            if program is None:
                 reason = "the submission folder is missing" if build is None else \
                     "your files do not compile (see the Build test)"
-                verdict = evaluate.failed_run("not built", f"not graded: {reason}", [])
-            else:
-                render, compare = case_steps(toolchain, manifest, case, program, scratch, arguments.isolation,
-                                              threads, hide, runs, sealed=sealed)
-                verdict = evaluate.judge_case(case, (case_seed, manifest.confirm_seed(seed, case)), case_dir,
-                                              render, compare)
-            extra.update(kind=verdict.kind, seconds=round(time.monotonic() - case_start, 2),
-                         statistics=verdict.statistics)
+                return evaluate.failed_run("not built", f"not graded: {reason}", [])
+            return case_steps(toolchain, manifest, case, program, scratch, arguments.isolation, threads, hide,
+                              plan["runs"], sealed=plan["sealed"])
+
+        for graded in case_loop.grade_cases(manifest, cases, seed, out, steps, progress, first_step=1):
+            case, verdict, case_dir = graded.case, graded.verdict, graded.folder
+            plan = plans[case.id]
+            runs, sealed, own = plan["runs"], plan["sealed"], plan["own"]
+            extra = {"seed": str(graded.seed), "render": case.render.id, "tasks": list(case.tasks),
+                     "kind": verdict.kind, "seconds": round(graded.seconds, 2), "statistics": verdict.statistics}
             for key, run in zip(("run", "confirmationRun"), runs):
                 extra[key] = {"wall": round(run.wall_seconds, 2), "cpu": round(run.cpu_seconds, 2),
                               "limits": run.limits_hit, "isolation": run.isolation}
             run = runs[-1] if runs else None
             case_dirs[case.title] = case_dir
-            output = _case_output(verdict, note, run, sealed)
+            output = _case_output(verdict, plan["note"], run, sealed)
             if sealed:
                 sealed_cases.withdraw_pictures(case_dir)
                 extra["statistics"] = sealed_cases.sealed_statistics(verdict.statistics)
@@ -298,7 +288,7 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
                 if not verdict.passed and verdict.kind in sealed_cases.SHOWN_BY_THE_OWN_PROGRAM and own and \
                         not timed_out and not bound.reached(results):  # a time limit's words are the grader's
                     output += "\n" + "\n".join(_own_view(toolchain, manifest, case, own, scratch,
-                                                          arguments.isolation, threads, hide, case_seed, case_dir))
+                                                          arguments.isolation, threads, hide, graded.seed, case_dir))
             results.add(case.title, case.points if verdict.passed else 0.0, case.points, verdict.passed,
                         output, case.visibility, extra)
             cases_done[case.id] = (case, verdict.kind)

@@ -35,9 +35,9 @@ sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parent))
 sys.path.insert(0, str(HERE.parents[2] / "skeleton" / "grading"))
 from proportion_interval import clopper_pearson, normal_two_sided_tail  # noqa: E402
-from casework import evaluate, manifest as manifest_module, reference_files  # noqa: E402
+from casework import case_loop, manifest as manifest_module, reference_files  # noqa: E402
 import submission_build  # noqa: E402
-from grading_run import case_steps  # noqa: E402
+from grading_run import case_group, case_steps  # noqa: E402
 
 
 def main():
@@ -73,27 +73,28 @@ def main():
                                               isolation=arguments.isolation)
 
     def one(job):
-        """One case of one grading, by the grader's own steps (a rejected render is rendered
-        again and judged by the confirmation); returns the first comparison too."""
+        """One case of one grading, by the grader's own loop and steps (a rejected render is
+        rendered again and judged by the confirmation); returns the first comparison too."""
         seed, case = job
-        group = tuple(sorted({f for t in case.tasks for f in student.group_of(t)}, key=student.files.index)) \
-            if case.build == "task" else None
+        group = case_group(student, case) if case.build == "task" else None
         program, _ = build.program_for(group, case.lights_interface)
-        folder = scratch / "cases" / f"{case.id}-{seed}"
-        folder.mkdir(parents=True)
+        grading = scratch / "gradings" / f"{case.id}-{seed}"
         work = scratch / "work" / f"{case.id}-{seed}"
         work.mkdir(mode=0o711, parents=True)
         (work / "runs").mkdir(mode=0o711)
         runs, comparisons = [], []
-        render, compare = case_steps(toolchain, manifest, case, program, work, arguments.isolation, 1, [], runs)
 
-        def compare_kept(image, out, first):
-            comparisons.append(compare(image, out, first))
-            return comparisons[-1]
+        def steps(case):
+            render, compare = case_steps(toolchain, manifest, case, program, work, arguments.isolation, 1, [], runs)
 
-        verdict = evaluate.judge_case(case, (manifest.case_seed(seed, case), manifest.confirm_seed(seed, case)),
-                                      folder, render, compare_kept)
-        shutil.rmtree(folder, ignore_errors=True)
+            def compare_kept(image, out, first):
+                comparisons.append(compare(image, out, first))
+                return comparisons[-1]
+
+            return render, compare_kept
+
+        verdict = next(case_loop.grade_cases(manifest, [case], seed, grading, steps)).verdict
+        shutil.rmtree(grading, ignore_errors=True)
         shutil.rmtree(work, ignore_errors=True)
         if verdict.kind == "crashed":
             return seed, case, None, None, f"{verdict.summary} ({runs[-1].stderr.strip()[-300:]})"
