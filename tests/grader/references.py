@@ -122,9 +122,23 @@ def regenerate(toolchain: dict, manifest, *, only: list[str] | None = None, jobs
             "seeds": seeds, "buildId": build_id, "exrSha256": sha256(exr), "statsSha256": sha256(stats),
             "seconds": round(time.monotonic() - start, 1),
         }
+        _drop_orphans(manifest, exr.parent, lock)
         write_lock(exr.parent, lock)
         summary[render.id] = lock[render.id]
     progress.finish()
     return summary
+
+
+def _drop_orphans(manifest, folder: pathlib.Path, lock: dict):
+    """Removes from `lock` (and from `folder`) the references of renders the manifest no
+    longer defines (a render renamed or moved to the hidden cases): left behind, a hidden
+    case's old reference would still ship in the student copy."""
+    here = {r.id for r in manifest.renders.values() if files_of(manifest, r)[0].parent == folder}
+    for render_id in sorted(set(lock) - here):
+        del lock[render_id]
+        for suffix in (".exr", ".stats.json"):
+            (folder / (render_id + suffix)).unlink(missing_ok=True)
+        print(f"references: removed {render_id} from {folder / LOCK_NAME} and its files: no render of the "
+              "manifest names it", file=sys.stderr)
 
 

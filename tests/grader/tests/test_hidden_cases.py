@@ -4,8 +4,9 @@
 The student copy is skeleton/, handouts/ and assignments/ (what students receive). For every
 case that is not "visible": its render is defined in the included file (tests/grader/hidden/),
 its reference files live there, no file of the copy has the same bytes as one of them, and
-no file of the copy names its render. Its scene lives there too, except where listed in
-SHARED_SCENES, a known gap that this test keeps exact. No build, no render.
+no file of the copy names its render, and its scene lives there too (a hidden case on a
+scene students have could be recognised by its scene and answered with an image made
+beforehand). No build, no render.
 
     python3 test_hidden_cases.py
 """
@@ -14,17 +15,17 @@ from __future__ import annotations
 import hashlib
 import pathlib
 import sys
+import tempfile
+import types
 import unittest
 
 import project_paths  # noqa: E402  (puts the grader and casework on sys.path)
 ROOT = project_paths.ROOT
 from casework import manifest as manifest_module, reference_files  # noqa: E402
+import references  # noqa: E402
 
 ASSIGNMENT = ROOT / "assignments" / "monte-carlo"
 COPY = [ROOT / "skeleton", ROOT / "handouts", ROOT / "assignments"]
-# Hidden cases rendered from a scene students have (they lack the render's settings and its
-# reference). Closing the gap needs a scene of its own, a new reference and a fairness run.
-SHARED_SCENES = {"A2.4-glass-caustic": "glass-caustic.ray"}
 
 
 def copy_files() -> list[pathlib.Path]:
@@ -69,14 +70,37 @@ class HiddenCaseTests(unittest.TestCase):
             for name in names:
                 self.assertNotIn(name.encode(), text, f"{path} names the hidden render {name}")
 
-    def test_hidden_scenes_are_outside_the_copy_but_for_the_known_shared_ones(self):
-        shared = {}
+    def test_every_hidden_scene_is_outside_the_copy(self):
         for case in self.hidden:
-            scene = case.render.scene
-            inside = any(scene.is_relative_to(folder) for folder in COPY) or digest(scene) in self.digests
-            if inside:
-                shared[case.id] = scene.name
-        self.assertEqual(shared, SHARED_SCENES)
+            with self.subTest(case=case.id):
+                scene = case.render.scene
+                self.assertFalse(any(scene.is_relative_to(folder) for folder in COPY), scene)
+                twin = self.digests.get(digest(scene))
+                self.assertIsNone(twin, f"{scene.name} has the same bytes as {twin}")
+
+    def test_reference_folders_hold_only_the_manifests_renders(self):
+        # A render renamed or moved to the hidden cases leaves its old files behind, and in
+        # assignments/ those ship to students.
+        folders = {reference_files.files_of(self.manifest, r)[0].parent for r in self.manifest.renders.values()}
+        for folder in folders:
+            here = {r.id for r in self.manifest.renders.values()
+                    if reference_files.files_of(self.manifest, r)[0].parent == folder}
+            with self.subTest(folder=str(folder)):
+                self.assertEqual(set(reference_files.read_lock(folder)) - here, set())
+                files = {p.name for p in folder.iterdir()} - {reference_files.LOCK_NAME}
+                self.assertEqual(files - {i + s for i in here for s in (".exr", ".stats.json")}, set())
+
+    def test_regenerating_drops_a_render_the_manifest_no_longer_names(self):
+        with tempfile.TemporaryDirectory() as scratch:
+            folder = pathlib.Path(scratch)
+            kept, gone = types.SimpleNamespace(id="kept.path"), types.SimpleNamespace(id="gone.photon")
+            manifest = types.SimpleNamespace(renders={"kept.path": kept}, reference_dir=lambda render: folder)
+            for name in ("kept.path.exr", "kept.path.stats.json", "gone.photon.exr", "gone.photon.stats.json"):
+                (folder / name).write_text("x")
+            lock = {"kept.path": {}, "gone.photon": {}}
+            references._drop_orphans(manifest, folder, lock)
+            self.assertEqual(set(lock), {"kept.path"})
+            self.assertEqual(sorted(p.name for p in folder.iterdir()), ["kept.path.exr", "kept.path.stats.json"])
 
 
 if __name__ == "__main__":
