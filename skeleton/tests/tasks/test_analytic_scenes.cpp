@@ -221,6 +221,25 @@ point_light { position = (0, 2, 0); color = (4, 8, 12); }
     });
 }
 
+TEST_CASE("lights: a point light casts a hard shadow: an occluder between it and the point blocks it (exact)",
+          "[unit][lights]")
+{
+    // The light at (0, 2, 0), a ball of radius 0.1 at (0, 1, 0) between it and the floor: the
+    // point straight below is in the shadow, one a metre to the side is not (a point light
+    // has no penumbra), and the light's one point gives the same answer every time.
+    const auto scene = testing::sceneFromText(R"(SBT-raytracer 1.0
+point_light { position = (0, 2, 0); color = (4, 4, 4); }
+translate(0, 1, 0, scale(0.1, sphere { material = { diffuse = (0.5, 0.5, 0.5); }; }))
+)");
+    const Light& light = *scene->lights().at(0);
+    testing::forEachSample(1, 1, [&](long long) {
+        INFO("below the ball: the ball hides the light");
+        CHECK(isBlack(testing::sampleLight(light, Vec3(0, 0, 0)).attenuation));
+        INFO("a metre to the side: nothing in between, intensity / d^2 = 4 / 5");
+        CHECK(testing::sampleLight(light, Vec3(1, 0, 0)).attenuation.x == Approx(0.8));
+    });
+}
+
 TEST_CASE("A1.3 direct lighting under a square light is (kd / pi) times the closed-form irradiance (t-test)",
           "[statistical][A1.3]")
 {

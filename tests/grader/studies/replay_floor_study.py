@@ -14,7 +14,7 @@ image (seed "copy"): what a replayer's image gives. It prints, per render, the s
 the median over the renders, their spread, and the chance of falling below the floor under
 the chi-square law of that spread (variance 2/k: k degrees of freedom). A correct render
 below the floor would be a false flag. Resumes from CSV if interrupted (rows already there
-are kept). 440 renders for the default 40 per render: about 4 minutes on 2 cores.
+are kept). 40 renders per render of the manifest by default: a few minutes on 2 cores.
 """
 from __future__ import annotations
 
