@@ -129,12 +129,16 @@ def regenerate(toolchain: dict, manifest, *, only: list[str] | None = None, jobs
     return summary
 
 
+def renders_stored_in(manifest, folder: pathlib.Path) -> set[str]:
+    """The ids of the manifest's renders whose references live in `folder`."""
+    return {r.id for r in manifest.renders.values() if files_of(manifest, r)[0].parent == folder}
+
+
 def _drop_orphans(manifest, folder: pathlib.Path, lock: dict):
     """Removes from `lock` (and from `folder`) the references of renders the manifest no
     longer defines (a render renamed or moved to the hidden cases): left behind, a hidden
     case's old reference would still ship in the student copy."""
-    here = {r.id for r in manifest.renders.values() if files_of(manifest, r)[0].parent == folder}
-    for render_id in sorted(set(lock) - here):
+    for render_id in sorted(set(lock) - renders_stored_in(manifest, folder)):
         del lock[render_id]
         for suffix in (".exr", ".stats.json"):
             (folder / (render_id + suffix)).unlink(missing_ok=True)

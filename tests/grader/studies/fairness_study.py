@@ -65,8 +65,7 @@ def main():
         reference_files.verify(manifest, case.render)
     arguments.out.mkdir(parents=True, exist_ok=True)
     scratch = pathlib.Path(tempfile.mkdtemp(prefix="caustic-fairness-"))
-    scratch.chmod(0o711)
-    (scratch / "runs").mkdir(mode=0o711)
+    scratch.chmod(0o711)  # each job's work/ folder below gets its own runs/
     start = time.monotonic()
     student = submission_build.StudentFiles.read(pathlib.Path(toolchain["skeletonDir"]))
     build = submission_build.build_submission(toolchain, pathlib.Path(toolchain["referenceDir"]), scratch / "build",

@@ -3,10 +3,10 @@
 
 The student copy is skeleton/, handouts/ and assignments/ (what students receive). For every
 case that is not "visible": its render is defined in the included file (tests/grader/hidden/),
-its reference files live there, no file of the copy has the same bytes as one of them, and
-no file of the copy names its render, and its scene lives there too (a hidden case on a
-scene students have could be recognised by its scene and answered with an image made
-beforehand). No build, no render.
+its reference files and its scene live there, no file of the copy has the same bytes as one
+of them, and no file of the copy names its render (a hidden case on a scene students have
+could be recognised by its scene and answered with an image made beforehand). No build, no
+render.
 
     python3 test_hidden_cases.py
 """
@@ -83,8 +83,7 @@ class HiddenCaseTests(unittest.TestCase):
         # assignments/ those ship to students.
         folders = {reference_files.files_of(self.manifest, r)[0].parent for r in self.manifest.renders.values()}
         for folder in folders:
-            here = {r.id for r in self.manifest.renders.values()
-                    if reference_files.files_of(self.manifest, r)[0].parent == folder}
+            here = references.renders_stored_in(self.manifest, folder)
             with self.subTest(folder=str(folder)):
                 self.assertEqual(set(reference_files.read_lock(folder)) - here, set())
                 files = {p.name for p in folder.iterdir()} - {reference_files.LOCK_NAME}
