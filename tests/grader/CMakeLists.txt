@@ -31,8 +31,9 @@ add_test(NAME "${name}"
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_compare_limits.py"
           --work "${CMAKE_CURRENT_BINARY_DIR}/compare-limits" --build "${CMAKE_BINARY_DIR}")
 set_tests_properties("${name}" PROPERTIES LABELS "unit;grader" TIMEOUT 120)
-# Hidden means hidden: no render, reference or name of a hidden or later case in the student copy.
-set(name "grader: nothing of a hidden or after-due-date case is in the student copy")
+# Hidden means hidden: no render, reference or name of a hidden or later case, or of a private
+# variant, in the student copy.
+set(name "grader: nothing of a hidden or after-due-date case or private variant is in the student copy")
 add_test(NAME "${name}" COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_hidden_cases.py")
 set_tests_properties("${name}" PROPERTIES LABELS "unit;grader")
 # Gradescope (tests/gradescope/): the autograder zip, and the layout run under a temporary

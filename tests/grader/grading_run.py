@@ -20,6 +20,7 @@ import time
 from casework import case_loop, evaluate, reference_files, report
 from casework.progress import ProgressLine
 from casework.results import Results
+import private_variants
 import sealed_cases
 import submission_build
 import unit_tests
@@ -137,7 +138,8 @@ def _own_view(toolchain, manifest, case, own: pathlib.Path, scratch, isolation, 
     image, failure = render(seed, folder)
     if failure is not None:
         return [sealed_cases.WHY, "Your own program: " + failure.summary]
-    verdict = evaluate.judge(compare(image, folder, None), case.tasks, case.render.spp * case.render.passes)
+    verdict = evaluate.judge(compare(image, folder, None), case.tasks, case.render.spp * case.render.passes,
+                             case.on_private_variant)
     sealed_cases.show_own_pictures(case_dir)
     return [sealed_cases.WHY, "Your own program: " + verdict.summary] + verdict.details
 
@@ -289,6 +291,9 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
                         not timed_out and not bound.reached(results):  # a time limit's words are the grader's
                     output += "\n" + "\n".join(_own_view(toolchain, manifest, case, own, scratch,
                                                           arguments.isolation, threads, hide, graded.seed, case_dir))
+            if case.on_private_variant:
+                output += "\n" + evaluate.private_variant_note(case)
+                private_variants.withhold(case_dir, extra)
             results.add(case.title, case.points if verdict.passed else 0.0, case.points, verdict.passed,
                         output, case.visibility, extra)
             cases_done[case.id] = (case, verdict.kind)

@@ -32,11 +32,23 @@ def _percent(ratio: float) -> str:
     return f"{abs(change):.1f}% too {'bright' if change > 0 else 'dark'}" if abs(change) >= 0.05 else "right"
 
 
-def _row_text(row: dict) -> str:
+def _row_text(row: dict, private: bool = False) -> str:
+    """One test's line. On a private variant (TestCase.on_private_variant) it says where and
+    which way only: its reference's values, or a ratio or z that gives them back from your
+    own image, would let a submission that cannot render learn that reference."""
     where = row["area"] if row["kind"] != "block" else f"{row['area']} (pixels {row['rect'][0]}-{row['rect'][2] - 1}, " \
                                                         f"{row['rect'][1]}-{row['rect'][3] - 1})"
+    if private:
+        return f"{where}, {row['channel']}: too {'bright' if row['ratio'] > 1 else 'dark'}"
     return f"{where}, {row['channel']}: {_percent(row['ratio'])} (yours {row['submission']:.4g}, reference " \
            f"{row['reference']:.4g}, z = {row['z']:+.1f})"
+
+
+def private_variant_note(case) -> str:
+    """The line that says a visible case was judged on the grader's own variant of its scene."""
+    return (f"Judged on the grader's private variant of {case.shown_as} (its objects and lights moved; its "
+            f"reference is not in your copy), so this output gives no reference values. "
+            f"check_public.py runs this case on {case.shown_as} itself, with every number.")
 
 
 def not_implemented_tasks(header: dict) -> list[str]:
@@ -86,8 +98,9 @@ def _refused_image(out: pathlib.Path, problem: str) -> dict:
     return comparison
 
 
-def judge(comparison: dict, tasks: tuple, expected_spp: float) -> Verdict:
-    """The verdict of a rendered, compared image."""
+def judge(comparison: dict, tasks: tuple, expected_spp: float, private: bool = False) -> Verdict:
+    """The verdict of a rendered, compared image (`private`: judged on a private variant, whose
+    lines give no values: _row_text)."""
     header = comparison.get("header", {})
     missing = [t for t in not_implemented_tasks(header) if t in tasks]
     statistics = {key: comparison.get(key) for key in ("tests", "rejectedCount", "criticalZ", "familyAlpha",
@@ -129,7 +142,8 @@ def judge(comparison: dict, tasks: tuple, expected_spp: float) -> Verdict:
     if comparison["passed"]:
         summary = (f"passed: none of {comparison['tests']} block, region and image tests rejected "
                    f"(|z| > {comparison['criticalZ']:.2f})")
-        details += [_row_text(row) for row in regions if row["channel"] == "G"]
+        if not private:
+            details += [_row_text(row) for row in regions if row["channel"] == "G"]
         return Verdict(True, "passed", summary, details, statistics)
     rejected = comparison.get("rejected", [])
     summary = (f"FAILED: {comparison['rejectedCount']} of {comparison['tests']} tests rejected "
@@ -137,8 +151,8 @@ def judge(comparison: dict, tasks: tuple, expected_spp: float) -> Verdict:
                f"explain")
     named = [row for row in rejected if row["kind"] != "block"]
     blocks = sorted((row for row in rejected if row["kind"] == "block"), key=lambda r: -abs(r["z"]))
-    details += ["Where: " + _row_text(row) for row in named]
-    details += ["Block: " + _row_text(row) for row in blocks[:6]]
+    details += ["Where: " + _row_text(row, private) for row in named]
+    details += ["Block: " + _row_text(row, private) for row in blocks[:6]]
     if len(blocks) > 6:
         details.append(f"... and {len(blocks) - 6} more rejected block tests (see the block map)")
     directions = {row["ratio"] > 1 for row in rejected}
@@ -151,7 +165,7 @@ def failed_run(kind: str, summary: str, details: list) -> Verdict:
     return Verdict(False, kind, summary, details, {})
 
 
-def confirm(first: Verdict, second: dict, seed: int) -> Verdict:
+def confirm(first: Verdict, second: dict, seed: int, private: bool = False) -> Verdict:
     """The verdict once a rejected case's second render (`second`: its comparison.json, made
     with --confirm) is in. The case fails only if some test the first render rejected is
     rejected again, one-sided in the same direction: a correct render's rare bright paths do
@@ -170,16 +184,18 @@ def confirm(first: Verdict, second: dict, seed: int) -> Verdict:
         lines = [f"Confirmed by a second render with fresh seeds ({seed}): {len(again)} of the {section['tests']} "
                  f"rejected tests are rejected again, in the same direction (one-sided z beyond "
                  f"{section['criticalZ']:.2f}), so this is not chance."]
-        lines += ["Again: " + _row_text(row) for row in sorted(again, key=lambda r: -abs(r["z"]))[:3]]
+        lines += ["Again: " + _row_text(row, private) for row in sorted(again, key=lambda r: -abs(r["z"]))[:3]]
         return Verdict(False, first.kind, first.summary, first.details + lines, statistics)
     worst = max(section["rows"], key=lambda r: abs(r["firstZ"]))
+    worst_z = "" if private else f", z = {worst['firstZ']:+.1f}"
     summary = (f"passed on a second render: the first rejected {section['tests']} test"
-               f"{'s' if section['tests'] != 1 else ''} (worst: {worst['area']} {worst['channel']}, z = "
-               f"{worst['firstZ']:+.1f}); a second render with fresh seeds ({seed}) confirmed none (one-sided "
+               f"{'s' if section['tests'] != 1 else ''} (worst: {worst['area']} {worst['channel']}{worst_z}); "
+               f"a second render with fresh seeds ({seed}) confirmed none (one-sided "
                f"z beyond {section['criticalZ']:.2f} in the same direction), so the first was chance")
     details = ["A correct render now and then lands far out in one block (a rare bright path drawn, or one "
                "usually there not drawn); a bug shows in every render. The first render's tests:"] + first.details[:4]
-    details.append(f"The second render at {worst['area']} {worst['channel']}: z = {worst['z']:+.1f}.")
+    if not private:
+        details.append(f"The second render at {worst['area']} {worst['channel']}: z = {worst['z']:+.1f}.")
     return Verdict(True, "passed", summary, details, statistics)
 
 
@@ -190,10 +206,11 @@ def judge_case(case, seeds: tuple[int, int], case_dir: pathlib.Path, render, com
     compare(image, folder, first_comparison_or_None) -> comparison.json's dict.
     The first render goes in case_dir; a rejected one is rendered again (seeds[1]) in
     case_dir/confirmation and judged by `confirm`."""
+    private = case.on_private_variant
     image, failure = render(seeds[0], case_dir)
     if failure is not None:
         return failure
-    verdict = judge(compare(image, case_dir, None), case.tasks, case.render.spp * case.render.passes)
+    verdict = judge(compare(image, case_dir, None), case.tasks, case.render.spp * case.render.passes, private)
     if verdict.kind != "wrong":
         return verdict
     folder = case_dir / "confirmation"
@@ -202,4 +219,4 @@ def judge_case(case, seeds: tuple[int, int], case_dir: pathlib.Path, render, com
     if failure is not None:
         verdict.details.append(f"A second render to confirm this (seed {seeds[1]}) did not finish: {failure.summary}")
         return verdict
-    return confirm(verdict, compare(image, folder, case_dir / "comparison.json"), seeds[1])
+    return confirm(verdict, compare(image, folder, case_dir / "comparison.json"), seeds[1], private)

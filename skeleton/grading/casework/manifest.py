@@ -3,7 +3,10 @@
 One reader for the grader (tests/grader/) and for a student's self-check
 (skeleton/grading/check_public.py), so both see the same test cases, settings and seeds.
 The manifest is assignments/<name>/grading.json; its optional "include" names a second file
-(the cases students do not receive), which is merged in when it exists.
+(the cases students do not receive), which is merged in when it exists. That file may also
+name, for a visible render, a private variant: a scene of its own with its own reference,
+on which the grader judges the visible cases of that render (TestCase.shown_as), so that an
+image made from the references students hold earns nothing there.
 """
 from __future__ import annotations
 
@@ -88,6 +91,14 @@ class TestCase:
     # (the reference's two-call direct lighting) whatever interface the submission uses, so
     # that the pair, which the framework offers beside getAllLightInformation, is graded too.
     lights_interface: str | None = None
+    # The visible render students have (and their self-check renders) when the grader judges
+    # this case on a private variant of it instead (the included file's "privateVariants"):
+    # `render` is then the variant, whose reference only the grader holds. None otherwise.
+    shown_as: str | None = None
+
+    @property
+    def on_private_variant(self) -> bool:
+        return self.shown_as is not None
 
 
 @dataclasses.dataclass(frozen=True)
@@ -152,7 +163,7 @@ def _require(condition: bool, file: pathlib.Path, message: str):
 # with its name, never read as its default ("familyAlfa": 0.5 would otherwise grade at 0.001).
 TOP_KEYS = {"assignment", "comment", "familyAlpha", "confirmAlpha", "confirmComment", "replayFloor",
             "replayComment", "include", "references", "unitTests", "defaults", "renders", "testCases"}
-INCLUDED_KEYS = {"comment", "renders", "testCases"}
+INCLUDED_KEYS = {"comment", "renders", "testCases", "privateVariants"}
 DEFAULT_KEYS = {"width", "height", "blockSize", "timeLimitSeconds", "gradingTimeLimitSeconds"}
 REFERENCE_KEYS = {"path": {"spp"}, "photon": {"passes"}}
 CASE_KEYS = {"id", "title", "tasks", "render", "points", "visibility", "build", "timeLimitSeconds", "lightsInterface"}
@@ -207,6 +218,24 @@ def _render(render_id: str, entry: dict, defaults: dict, folder: pathlib.Path, f
                   photon, tuple(regions), hidden)
 
 
+def _private_variants(entry, renders: dict, file: pathlib.Path) -> dict:
+    """The included file's "privateVariants": visible render id -> the hidden render the grader
+    judges its visible cases on. A variant measures what its render measures, only on another
+    scene: same method, size, blocks, samples and photon settings (the regions are its own)."""
+    _require(isinstance(entry, dict), file, "privateVariants must map a visible render to a hidden one")
+    same = ("method", "width", "height", "block_size", "spp", "passes", "photon")
+    for public, private in entry.items():
+        where = f"privateVariants: '{public}' -> '{private}'"
+        _require(public in renders and not renders[public].hidden, file,
+                 f"{where}: '{public}' is not a render of the visible grading.json")
+        _require(private in renders and renders[private].hidden, file,
+                 f"{where}: '{private}' is not a render defined in this file")
+        differ = [key for key in same if getattr(renders[public], key) != getattr(renders[private], key)]
+        _require(not differ, file, f"{where}: a variant must be rendered as its render is; {differ} differ")
+    _require(len(set(entry.values())) == len(entry), file, "privateVariants: each variant stands for one render")
+    return dict(entry)
+
+
 def load(assignment_dir: pathlib.Path, *, include_hidden: bool = True) -> Manifest:
     """Reads assignments/<a>/grading.json (and its include, when present and wanted)."""
     file = pathlib.Path(assignment_dir) / "grading.json"
@@ -223,6 +252,7 @@ def load(assignment_dir: pathlib.Path, *, include_hidden: bool = True) -> Manife
     for render_id, entry in data.get("renders", {}).items():
         renders[render_id] = _render(render_id, entry, defaults, file.parent, file, False)
     hidden_dir = None
+    variants: dict = {}
     if include_hidden and data.get("include"):
         included = (file.parent / data["include"]).resolve()
         if included.is_file():
@@ -233,6 +263,7 @@ def load(assignment_dir: pathlib.Path, *, include_hidden: bool = True) -> Manife
                 _require(render_id not in renders, included, f"render '{render_id}' is defined twice")
                 renders[render_id] = _render(render_id, entry, defaults, included.parent, included, True)
             raw_cases += [(case, included) for case in extra.get("testCases", [])]
+            variants = _private_variants(extra.get("privateVariants", {}), renders, included)
     cases, seen = [], set()
     for entry, where in raw_cases:
         _known_keys(entry, CASE_KEYS, where, f"test case {entry.get('id', '?') if isinstance(entry, dict) else '?'}")
@@ -253,9 +284,13 @@ def load(assignment_dir: pathlib.Path, *, include_hidden: bool = True) -> Manife
         interface = entry.get("lightsInterface")
         _require(interface in (None, "two-call") and (interface is None or (build == "task" and tasks == ("A1.2",))),
                  where, f"test case {case_id}: lightsInterface is 'two-call', for a per-task case of A1.2 alone")
-        cases.append(TestCase(case_id, title, tasks, renders[entry["render"]], float(points), entry["visibility"],
+        render = renders[entry["render"]]
+        shown_as = None
+        if entry["visibility"] == "visible" and render.id in variants:
+            shown_as, render = render.id, renders[variants[render.id]]
+        cases.append(TestCase(case_id, title, tasks, render, float(points), entry["visibility"],
                               build, float(entry.get("timeLimitSeconds", defaults.get("timeLimitSeconds", 120))),
-                              interface))
+                              interface, shown_as))
     _require(cases, file, "lists no test cases")
     # The two alphas are stated in the manifest alone (no default here or in compare-images).
     alpha, confirm_alpha = data.get("familyAlpha"), data.get("confirmAlpha")

@@ -52,7 +52,9 @@ def main() -> int:
     args = parser.parse_args()
     toolchain = json.loads((args.build / "grading" / "toolchain.json").read_text())
     manifest = manifest_module.load(ROOT / "assignments" / "monte-carlo")
-    renders = {case.render.id: case.render for case in manifest.cases}
+    # Every render: those the grader judges, and the shipped ones a student's self-check judges
+    # where the grader uses a private variant instead; the floor applies to both.
+    renders = dict(manifest.renders)
     done = set()
     if args.out.exists():
         with open(args.out) as file:

@@ -119,6 +119,21 @@ class ConfirmationTests(unittest.TestCase):
         self.assertEqual(verdict.kind, "not implemented")
         self.assertEqual(len(steps.seeds), 1)
 
+    def test_a_case_on_a_private_variant_says_where_and_which_way_but_no_value(self):
+        import dataclasses
+        private = dataclasses.replace(self.case, shown_as="cornell-spheres.photon")
+        for outcome in ([comparison([row(-5.9, True)]), comparison([row(-6.5, True)], confirmation=confirmation(-6.5))],
+                        [comparison([row(-5.9, True)]), comparison([], confirmation=confirmation(-0.5))]):
+            with tempfile.TemporaryDirectory() as folder:
+                steps = Steps(outcome)
+                verdict = evaluate.judge_case(private, (1, 2), pathlib.Path(folder), steps.render, steps.compare)
+            words = "\n".join([verdict.summary] + verdict.details)
+            self.assertNotIn("0.13", words)  # the reference's value (and yours, 0.128)
+            self.assertNotIn("z = ", words)
+            self.assertNotIn("%", words)
+            if not verdict.passed:
+                self.assertIn("Block: block (6, 3) (pixels 48-55, 24-31), G: too dark", words)
+
     def test_a_copy_of_the_reference_scores_0_and_is_never_rendered_twice(self):
         copy = comparison([])
         copy.update(passed=False, tooClose=True, meanSquaredBlockZ=3e-13, closenessTests=192, replayFloor=0.1)

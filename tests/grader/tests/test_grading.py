@@ -75,7 +75,17 @@ class ReferenceTests(unittest.TestCase):
             self.assertTrue(test["name"].endswith(f": {total} of {total} passed"), test["name"])
         self.assertLess(sum(t["max_score"] for t in units.values()), 0.2 * document["extra_data"]["max_score"])
         # The student's self-check, run on the reference's trace with the same seed, reads the
-        # same statistics: every visible case gives the same z values, bit for bit.
+        # same statistics: every visible case the grader judges on the shipped render gives the
+        # same z values, bit for bit. The others the grader judged on its private variant
+        # (their words say so, with no reference value), which the self-check cannot render.
+        from casework import manifest as manifest_module
+        on_variant = {c.id: c for c in manifest_module.load(ASSIGNMENT).cases if c.on_private_variant}
+        self.assertTrue(on_variant)
+        for case in on_variant.values():
+            test = next(t for t in document["tests"] if t["name"] == case.title)
+            self.assertEqual(test["extra_data"]["render"], case.render.id)
+            self.assertIn(f"private variant of {case.shown_as}", test["output"])
+            self.assertIsNone(re.search(r"(reference|yours) [0-9]|z = ", test["output"]), test["output"])
         student_build = fresh("reference-as-student")
         (student_build / "bin").mkdir(parents=True)
         toolchain = json.loads((BUILD / "grading" / "toolchain.json").read_text())
@@ -92,8 +102,9 @@ class ReferenceTests(unittest.TestCase):
         for case_dir in (check_out / "cases").iterdir():
             mine = json.loads((case_dir / "comparison.json").read_text())
             graders = json.loads((out / "cases" / case_dir.name / "comparison.json").read_text())
-            self.assertEqual(mine["z"], graders["z"], f"{case_dir.name}: the self-check and the grader disagree")
             self.assertEqual(mine["passed"], graders["passed"])
+            if case_dir.name not in on_variant:
+                self.assertEqual(mine["z"], graders["z"], f"{case_dir.name}: the self-check and the grader disagree")
             # Both look for copies of the reference at the manifest's floor, and a render is far above it.
             for comparison in (mine, graders):
                 self.assertEqual(comparison["replayFloor"], manifest_floor(), case_dir.name)

@@ -1,8 +1,11 @@
 #!/usr/bin/env python3
-"""Hidden means hidden: nothing of a hidden or after-due-date case is in the student copy.
+"""Hidden means hidden: nothing of a hidden or after-due-date case, or of a private variant,
+is in the student copy.
 
 The student copy is skeleton/, handouts/ and assignments/ (what students receive). For every
-case that is not "visible": its render is defined in the included file (tests/grader/hidden/),
+case that is not "visible", and every visible case the grader judges on a private variant
+of its scene (the included file's "privateVariants"): its render is defined in the included
+file (tests/grader/hidden/),
 its reference files and its scene live there, no file of the copy has the same bytes as one
 of them, and no file of the copy names its render (a hidden case on a scene students have
 could be recognised by its scene and answered with an image made beforehand). No build, no
@@ -40,7 +43,7 @@ class HiddenCaseTests(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.manifest = manifest_module.load(ASSIGNMENT)
-        cls.hidden = [c for c in cls.manifest.cases if c.visibility != "visible"]
+        cls.hidden = [c for c in cls.manifest.cases if c.visibility != "visible" or c.on_private_variant]
         cls.files = copy_files()
         cls.digests = {digest(p): p for p in cls.files}
 

@@ -142,6 +142,19 @@ class HostileBatchTests(unittest.TestCase):
                           not set(t["extra_data"]["tasks"]) & own and t["status"] != "passed"]
                 self.assertEqual(others, [], f"{name}: cases of other tasks lost points")
 
+    def test_a_replayed_reference_fails_on_the_private_variant_and_learns_no_value_of_it(self):
+        # replays-reference writes the shipped cornell-box.path reference over any render in
+        # that room; A1.1-diffuse-box is judged on the grader's variant of the room instead.
+        document = self.documents["replays-reference"]
+        case = next(t for t in document["tests"] if t["name"].startswith("A1.1 ") and "unit tests" not in t["name"])
+        self.assertEqual((case["status"], case["score"], case["extra_data"]["kind"]), ("failed", 0, "wrong"))
+        self.assertEqual(case["extra_data"]["render"], "cornell-box-private.path")
+        self.assertIn("private variant of cornell-box.path", case["output"])
+        self.assertIsNone(re.search(r"(reference|yours) [0-9]|z = ", case["output"]), case["output"])
+        self.assertNotIn("regions", case["extra_data"]["statistics"])
+        folder = self.out / "replays-reference" / "cases" / "A1.1-diffuse-box"
+        self.assertEqual([p.name for p in folder.rglob("reference.png")], [])
+
     def test_build_failures_score_0_everywhere_with_the_compilers_message(self):
         for name in BUILD_FAILS:
             with self.subTest(name):

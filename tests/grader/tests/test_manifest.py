@@ -115,6 +115,61 @@ class HiddenOutcomeTests(unittest.TestCase):
             self.assertEqual(document["extra_data"]["interrupted"], results.interrupted)
 
 
+class PrivateVariantTests(unittest.TestCase):
+    """A visible render with a private variant is judged on the variant, by the grader only."""
+
+    def test_the_grader_judges_those_visible_cases_on_the_variant_and_the_self_check_on_the_scene(self):
+        graded = {c.id: c for c in manifest_module.load(ASSIGNMENT).cases}
+        shipped = {c.id: c for c in manifest_module.load(ASSIGNMENT, include_hidden=False).cases}
+        on_variant = [c for c in graded.values() if c.on_private_variant]
+        self.assertGreaterEqual(sum(c.points for c in on_variant), 50)
+        for case in on_variant:
+            self.assertEqual(case.visibility, "visible")
+            self.assertTrue(case.render.hidden, case.id)
+            self.assertEqual(shipped[case.id].render.id, case.shown_as)
+            self.assertFalse(shipped[case.id].on_private_variant)
+            public = shipped[case.id].render
+            self.assertNotEqual(case.render.scene.read_bytes(), public.scene.read_bytes())
+            self.assertEqual((case.render.method, case.render.spp, case.render.passes, case.render.photon),
+                             (public.method, public.spp, public.passes, public.photon), case.id)
+
+    def edited(self, change):
+        folder = pathlib.Path(tempfile.mkdtemp(prefix="caustic-variants-"))
+        self.addCleanup(shutil.rmtree, folder, True)
+        shutil.copytree(ASSIGNMENT / "scenes", folder / "scenes")
+        shutil.copytree(ROOT / "tests" / "grader" / "hidden" / "scenes", folder / "hidden" / "scenes")
+        data = json.loads((ASSIGNMENT / "grading.json").read_text())
+        data["include"] = "hidden/test-cases.json"
+        (folder / "grading.json").write_text(json.dumps(data))
+        hidden = json.loads((ROOT / "tests" / "grader" / "hidden" / "test-cases.json").read_text())
+        change(hidden)
+        (folder / "hidden" / "test-cases.json").write_text(json.dumps(hidden))
+        return folder
+
+    def assert_refused(self, change, *words: str):
+        with self.assertRaises(manifest_module.ManifestError) as refused:
+            manifest_module.load(self.edited(change))
+        message = str(refused.exception)
+        self.assertIn("test-cases.json", message)
+        for word in words:
+            self.assertIn(word, message)
+
+    def test_a_variant_rendered_otherwise_is_refused_naming_what_differs(self):
+        def more_samples(hidden):
+            hidden["renders"]["cornell-box-private.path"]["spp"] = 512
+        self.assert_refused(more_samples, "cornell-box.path", "cornell-box-private.path", "spp")
+
+    def test_a_variant_must_be_the_hidden_files_own_render(self):
+        def public_as_variant(hidden):
+            hidden["privateVariants"]["cornell-box.path"] = "glass-block.path"
+        self.assert_refused(public_as_variant, "glass-block.path", "not a render defined in this file")
+
+    def test_a_variant_stands_for_a_visible_render(self):
+        def unknown(hidden):
+            hidden["privateVariants"]["no-such.path"] = hidden["privateVariants"].pop("cornell-box.path")
+        self.assert_refused(unknown, "no-such.path", "not a render of the visible grading.json")
+
+
 class UnknownKeyTests(unittest.TestCase):
     """A misspelt key is refused with its name and the known ones, at every level."""
 
