@@ -203,6 +203,8 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
     cases = [c for c in manifest.cases if not arguments.cases or c.id in arguments.cases]
     for case in cases:  # a stale reference stops the grading before any work
         reference_files.verify(manifest, case.render)
+        if case.on_private_variant:  # and the shipped one it stands in for, which students check with
+            reference_files.verify(manifest, manifest.renders[case.shown_as])
     submission = resolve_submission(submission_name, toolchain)
     student = submission_build.StudentFiles.read(pathlib.Path(toolchain["skeletonDir"]))
     tests_by_task = submission_build.unit_tests(pathlib.Path(toolchain["testDir"])) if "testDir" in toolchain else {}
