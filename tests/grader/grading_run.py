@@ -294,7 +294,7 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
                     output += "\n" + "\n".join(_own_view(toolchain, manifest, case, own, scratch,
                                                           arguments.isolation, threads, hide, graded.seed, case_dir))
             if case.on_private_variant:
-                output += "\n" + evaluate.private_variant_note(case)
+                output += "\n" + private_variants.note(case)
                 private_variants.withhold(case_dir, extra)
             results.add(case.title, case.points if verdict.passed else 0.0, case.points, verdict.passed,
                         output, case.visibility, extra)

@@ -19,6 +19,13 @@ import sealed_cases
 REFERENCE_PICTURES = ("reference.png", "difference.png", "blocks.png")
 
 
+def note(case) -> str:
+    """The line that says a visible case was judged on the grader's own variant of its scene."""
+    return (f"Judged on the grader's private variant of {case.shown_as} (its objects and lights moved; its "
+            f"reference is not in your copy), so this output gives no reference values. "
+            f"check_public.py runs this case on {case.shown_as} itself, with every number.")
+
+
 def withhold(case_dir: pathlib.Path, extra: dict) -> None:
     """Deletes the variant's reference pictures (first, second and own renders') and reduces
     extra_data's statistics to counts."""

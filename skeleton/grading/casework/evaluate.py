@@ -44,13 +44,6 @@ def _row_text(row: dict, private: bool = False) -> str:
            f"{row['reference']:.4g}, z = {row['z']:+.1f})"
 
 
-def private_variant_note(case) -> str:
-    """The line that says a visible case was judged on the grader's own variant of its scene."""
-    return (f"Judged on the grader's private variant of {case.shown_as} (its objects and lights moved; its "
-            f"reference is not in your copy), so this output gives no reference values. "
-            f"check_public.py runs this case on {case.shown_as} itself, with every number.")
-
-
 def not_implemented_tasks(header: dict) -> list[str]:
     return str(header.get("notImplemented", "")).split()
 
