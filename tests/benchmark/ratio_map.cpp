@@ -62,6 +62,16 @@ std::vector<int> pixelPrimitives(const Scene& scene, int width, int height, doub
     return primitives;
 }
 
+// What a sphere is made of, as the scenes' comments say it: a mixed surface is named by its
+// parts, since "glass" for a ball that is also diffuse would send a reader to the wrong code.
+const char* sphereKind(const Material& material)
+{
+    const bool diffuse = material.diffuseProbability > 0.0;
+    if (material.transmitProbability > 0.0) return diffuse ? " (kd + kt)" : " (glass)";
+    if (material.reflectProbability > 0.0) return diffuse ? " (kd + kr)" : " (mirror)";
+    return "";
+}
+
 std::string primitiveName(const Scene& scene, int primitive)
 {
     const int spheres = int(scene.spheres().size());
@@ -70,10 +80,7 @@ std::string primitiveName(const Scene& scene, int primitive)
         const Sphere& sphere = scene.spheres()[std::size_t(primitive)];
         const Material& material = scene.sphereMaterial(std::size_t(primitive));
         std::snprintf(name, sizeof name, "sphere at (%.2f, %.2f, %.2f)%s", sphere.center.x, sphere.center.y,
-                      sphere.center.z,
-                      material.transmitProbability > 0.0  ? " (glass)"
-                      : material.reflectProbability > 0.0 ? " (mirror)"
-                                                          : "");
+                      sphere.center.z, sphereKind(material));
     } else {
         const std::size_t i = std::size_t(primitive - spheres);
         const Parallelogram& square = scene.squares()[i];
