@@ -210,13 +210,20 @@ def summarize(rows: list[dict], student: dict, expected: dict, thresholds: dict 
             "first_rejected": sum(int(r.get("firstRejected") or 0) for r in mine),
             "confirmed": sum(int(r.get("firstRejected") or 0) and not int(r["passed"]) for r in mine),
             "kinds": " ".join(f"{k}:{v}" for k, v in sorted(kinds.items())),
-            "power": "; ".join(f"{e['case']}: max z {e['meanWorstZ']:.1f} sd {e['sdWorstZ']:.1f} vs {e['threshold']:.2f}, "
-                               f"{e['marginSd']:.1f} sd, miss {e['predictedMiss']:.0e}" for e in effects),
+            "power": "; ".join(f"{e['case']}: max z {_z_text(e['meanWorstZ'])} sd {e['sdWorstZ']:.1f} vs "
+                               f"{e['threshold']:.2f}, {e['marginSd']:.1f} sd, miss {e['predictedMiss']:.0e}"
+                               for e in effects),
             "within_2sd": " ".join(e["case"] for e in effects if e["within2Sd"]),
             # Its own cases' renders are independent: it passes them all with the product.
             "predicted_miss": math.prod(e["predictedMiss"] for e in effects) if effects else "",
         })
     return summary
+
+
+def _z_text(z: float) -> str:
+    """A z printed in full where a block the reference leaves black has no noise would be a
+    300-digit number: above a million, what it means is said instead."""
+    return f"{z:.1f}" if z < 1e6 else "above 1e6 (a block the reference leaves black)"
 
 
 def _rate(value) -> str:
