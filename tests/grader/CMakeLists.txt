@@ -153,3 +153,7 @@ add_test(NAME "grader: a batch records an interrupted grading as not complete, n
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_batch_rows.py")
 set_tests_properties("grader: a batch records an interrupted grading as not complete, never as a score"
                      PROPERTIES LABELS "unit;grader")
+# The fairness study resumes only rows of the render each case is judged on now (hand-written rows).
+set(name "grader: the fairness study resumes a run only with rows of the renders its cases are judged on now")
+add_test(NAME "${name}" COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_fairness_resume.py")
+set_tests_properties("${name}" PROPERTIES LABELS "unit;grader")

@@ -7,8 +7,8 @@
 
 Exit status 0 when grading completed, whatever the score; 2 for a usage error; 3 when the
 grader itself cannot run (bad manifest, stale reference, missing build) or was interrupted
-(a step killed from outside twice: results.json then says the grading is not complete): one
-line says why. With --batch, 3 when any submission's grading was interrupted (its row in
+(a step killed from outside twice) or stopped (SIGTERM or Ctrl-C: the scratch folder is
+removed, and results.json then says the grading is not complete): one line says why. With --batch, 3 when any submission's grading was interrupted (its row in
 summary.csv says so; the others are graded). With --require-full-score, 1 when a submission
 lost points.
 """
@@ -18,6 +18,7 @@ import argparse
 import json
 import os
 import pathlib
+import signal
 import sys
 
 HERE = pathlib.Path(__file__).resolve().parent
@@ -26,7 +27,7 @@ sys.path.insert(0, str(HERE.parents[1] / "skeleton" / "grading"))
 
 from casework import manifest as manifest_module, reference_files  # noqa: E402
 import references  # noqa: E402
-from sandbox import GraderInterrupted  # noqa: E402
+from sandbox import GraderInterrupted, GraderStopped  # noqa: E402
 
 EXIT_GRADER_CANNOT_RUN = 3
 
@@ -87,6 +88,10 @@ def load_toolchain(path: pathlib.Path) -> dict:
     return toolchain
 
 
+def _stop(number, frame):
+    raise GraderStopped(f"it was sent {signal.Signals(number).name}")
+
+
 def main(argv=None) -> int:
     arguments = parse_arguments(argv if argv is not None else sys.argv[1:])
     try:
@@ -102,6 +107,10 @@ def main(argv=None) -> int:
         if arguments.batch:
             import batch  # noqa: E402
             return batch.grade_batch(toolchain, manifest, arguments, seed)
+        # SIGTERM (a job scheduler, `timeout`, a machine shutting down) would otherwise end
+        # Python at once and leave the scratch folder, builds and renders, in the temp folder.
+        for number in (signal.SIGTERM, signal.SIGINT):
+            signal.signal(number, _stop)
         results = grading_run.grade_submission(toolchain, manifest, arguments.submission, arguments.out, seed,
                                                arguments)
         if arguments.require_full_score and results["score"] < results["max_score"]:
@@ -110,7 +119,7 @@ def main(argv=None) -> int:
     except (GraderError, manifest_module.ManifestError, reference_files.StaleReference) as error:
         print(f"grade: {error}", file=sys.stderr)
         return EXIT_GRADER_CANNOT_RUN
-    except GraderInterrupted as error:
+    except (GraderInterrupted, GraderStopped) as error:
         print(f"grade: the grader was interrupted: {error}. results.json says the grading is not complete; "
               "grade this submission again.", file=sys.stderr)
         return EXIT_GRADER_CANNOT_RUN

@@ -26,7 +26,7 @@ import submission_build
 import unit_tests
 from cpu_quota import usable_cpus
 from private_paths import private_paths
-from sandbox import GraderInterrupted, Limits, Mount, Sandbox, read_output
+from sandbox import GraderInterrupted, GraderStopped, Limits, Mount, Sandbox, read_output
 from submission_files import remove_tree
 
 RENDER_OUTPUT_BYTES = 64 << 10
@@ -325,9 +325,10 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
             save()
         results.complete = True
         save()
-    except GraderInterrupted as error:
-        # Something outside the sandbox killed a step twice (sandbox.py): no verdict on the
-        # submission can come from that. What was graded stays, marked as not complete.
+    except (GraderInterrupted, GraderStopped) as error:
+        # Something outside the sandbox killed a step twice (sandbox.py), or the grader was told
+        # to stop: no verdict on the submission can come from that. What was graded stays,
+        # marked as not complete, and the scratch folder goes (below).
         results.interrupted = str(error)
         save()
         raise

@@ -14,7 +14,9 @@ grading seeds (every test case, each with its own seed), and reports:
     far beyond what a few hundred gradings can show directly.
 Writes DIR/fairness.csv (one row per seed and case) and DIR/fairness.md after every
 completed grading; run again with the same DIR, it keeps the gradings already there and
-grades only the seeds still missing (a study of hours survives an interruption).
+grades only the seeds still missing (a study of hours survives an interruption). A kept row
+names the render its case was judged on: a case since moved onto a private variant is graded
+again, never pooled with rows of the render it left.
 """
 from __future__ import annotations
 
@@ -150,7 +152,7 @@ def main():
             zs = [abs(z) for z in first["z"]]
             failures_by_seed.setdefault(seed, []).append(case.id) if not verdict.passed else None
             second = comparisons[1].get("confirmation", {}) if len(comparisons) > 1 else {}
-            rows.append({"seed": seed, "case": case.id, "passed": verdict.passed, "firstPassed": first["passed"],
+            rows.append({"seed": seed, "case": case.id, "render": case.render.id, "passed": verdict.passed, "firstPassed": first["passed"],
                          "maxAbsZ": round(max(zs), 3), "criticalZ": round(first["criticalZ"], 3), "tests": len(zs),
                          "above3": sum(z > 3 for z in zs), "above4": sum(z > 4 for z in zs),
                          "abovecritical": sum(z > first["criticalZ"] for z in zs),
@@ -171,14 +173,16 @@ def _completed_rows(csv_file: pathlib.Path, manifest, seeds: list[int]) -> tuple
         return [], {}
     with open(csv_file, newline="") as source:
         old = list(csv.DictReader(source))
-    if not old or "tests" not in old[0]:
-        return [], {}  # written before the counts were kept: start again
-    case_ids = {c.id for c in manifest.cases}
+    if not old or "tests" not in old[0] or "render" not in old[0]:
+        return [], {}  # written before the counts and renders were kept: start again
+    # A row counts only for the render its case is judged on now: a case moved to a private
+    # variant (or back) since that row was written is graded again, not mixed with the old one.
+    renders = {c.id: c.render.id for c in manifest.cases}
     rows, failures = [], {}
     for seed in seeds:
         # A study of fewer cases (--cases) keeps those cases' rows of a wider one.
-        mine = [r for r in old if int(r["seed"]) == seed and r["case"] in case_ids]
-        if {r["case"] for r in mine} != case_ids:
+        mine = [r for r in old if int(r["seed"]) == seed and renders.get(r["case"]) == r["render"]]
+        if {r["case"] for r in mine} != set(renders):
             continue
         if any("firstPassed" not in r and r["passed"] != "True" for r in mine):
             continue  # failed before failures were confirmed by a second render: graded again

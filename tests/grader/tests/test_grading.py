@@ -21,6 +21,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 import unittest
 
@@ -218,16 +219,28 @@ def plant_hostile_names(folder: pathlib.Path):
         os.chdir(cwd)
 
 
+def private_temp(test: unittest.TestCase) -> dict:
+    """An environment whose TMPDIR is a folder of this test's own, removed after it: the grader's
+    scratch folder goes there, so a test can see whether it was left, and a grader it kills
+    leaves nothing in the machine's temp folder. 0711, as the grader's scratch is: the sandbox's
+    unprivileged user must pass through it."""
+    folder = pathlib.Path(tempfile.mkdtemp(prefix="caustic-grading-test-"))
+    folder.chmod(0o711)
+    test.addCleanup(subprocess.run, ["rm", "-rf", str(folder)], check=False)
+    return dict(os.environ, TMPDIR=str(folder))
+
+
 class RobustnessTests(unittest.TestCase):
     def test_results_json_is_valid_after_the_grader_is_killed(self):
         out = fresh("killed")
+        environment = private_temp(self)
         # The image cases only: no unit test is built, and the skeleton's cases end at once,
         # so many results.json writes come and go while the poll below reads them.
         from casework import manifest as manifest_module
         image_cases = [case.id for case in manifest_module.load(ASSIGNMENT).cases]
         process = subprocess.Popen([str(BUILD / "bin" / "grade"), "--assignment", str(ASSIGNMENT), "--submission",
                                     "skeleton", "--out", str(out), "--quiet", "--cases", *image_cases],
-                                   start_new_session=True)
+                                   start_new_session=True, env=environment)
         deadline = time.monotonic() + 900
         finished = 0
         while time.monotonic() < deadline and process.poll() is None:
@@ -247,6 +260,27 @@ class RobustnessTests(unittest.TestCase):
         self.assertGreaterEqual(len(document["tests"]), 3)
         self.assertFalse(document["extra_data"]["complete"])
         self.assertTrue(document["output"].startswith("NOT COMPLETE"), document["output"][:200])
+
+    def test_a_grader_sent_sigterm_says_so_exits_3_and_leaves_no_scratch_folder(self):
+        out = fresh("terminated")
+        environment = private_temp(self)
+        # The reference's A1.1 case: its render takes seconds, so the signal comes during it.
+        process = subprocess.Popen([str(BUILD / "bin" / "grade"), "--assignment", str(ASSIGNMENT), "--submission",
+                                    "reference", "--out", str(out), "--quiet", "--cases", "A1.1-diffuse-box"],
+                                   stderr=subprocess.PIPE, text=True, env=environment)
+        deadline = time.monotonic() + 600
+        while time.monotonic() < deadline and process.poll() is None and not (out / "results.json").exists():
+            time.sleep(0.05)  # the first write comes after the build
+        self.assertIsNone(process.poll(), "the grading ended before it could be stopped")
+        process.send_signal(signal.SIGTERM)  # to the grader alone, as `timeout` or a scheduler does
+        stderr = process.communicate(timeout=120)[1]
+        self.assertEqual(process.returncode, 3, stderr)
+        self.assertIn("the grader was interrupted: it was sent SIGTERM", stderr)
+        document = load(out)
+        self.assertFalse(document["extra_data"]["complete"])
+        self.assertTrue(document["output"].startswith("NOT COMPLETE: the grader was interrupted (it was sent SIGTERM)"),
+                        document["output"][:200])
+        self.assertEqual(list(pathlib.Path(environment["TMPDIR"]).iterdir()), [], "the scratch folder was left")
 
     def test_batch_grades_every_folder_and_writes_a_summary(self):
         batch = fresh("batch")

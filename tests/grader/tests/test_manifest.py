@@ -133,6 +133,14 @@ class PrivateVariantTests(unittest.TestCase):
             self.assertEqual((case.render.method, case.render.spp, case.render.passes, case.render.photon),
                              (public.method, public.spp, public.passes, public.photon), case.id)
 
+    def test_every_visible_render_has_a_private_variant(self):
+        # A visible case judged on a shipped scene is one a student can pass by writing the
+        # shipped reference back (tests/docs/hostile-submissions.md): a new visible render
+        # ships with its variant ("Add a test case", step 6 of tests/INSTRUCTOR-NOTES.md).
+        cases = manifest_module.load(ASSIGNMENT).cases
+        self.assertEqual(sorted({c.render.id for c in cases if c.visibility == "visible" and not c.on_private_variant}),
+                         [], "visible renders without a private variant")
+
     def edited(self, change):
         folder = pathlib.Path(tempfile.mkdtemp(prefix="caustic-variants-"))
         self.addCleanup(shutil.rmtree, folder, True)
