@@ -31,15 +31,17 @@ def size_text(count: int) -> str:
 
 
 def disk_usage(path) -> int:
-    """Bytes allocated to the files under `path` (st_blocks: a sparse file counts what it holds)."""
-    total = 0
-    for _, _, files, dir_fd in os.fwalk(path, follow_symlinks=False):
-        for name in files:
-            try:
-                total += os.stat(name, dir_fd=dir_fd, follow_symlinks=False).st_blocks * 512
-            except OSError:
-                pass
-    return total
+    """Bytes allocated under `path`, its folders included (st_blocks: a sparse file counts what
+    it holds, a hard link once); 0 when it is gone. GNU du rather than os.fwalk: fwalk recurses
+    (Python before 3.13 raises RecursionError at about 1,000 nested folders, which ended a
+    grading of the deep-folders fixture) and holds a descriptor per level, and a submission can
+    nest folders deeper than either, and deeper than PATH_MAX; du walks any depth."""
+    result = subprocess.run(["du", "--summarize", "--block-size=1", "--one-file-system", "--", str(path)],
+                            stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    try:
+        return int(result.stdout.split()[0])  # unreadable parts make du exit 1 after the total
+    except (IndexError, ValueError):
+        return 0
 
 
 def signal_text(number: int) -> str:

@@ -31,6 +31,7 @@ from sandbox_users import reachable_folder  # noqa: E402
 import sandbox as sandbox_module  # noqa: E402
 import sandbox_cgroup  # noqa: E402
 import sandbox_users  # noqa: E402
+import sandbox_watch  # noqa: E402
 
 WORK = None  # --work: the build tree's folder for these tests (a test writes only there, or
 # where the build tree lies in a 0700 home, in a temporary folder it removes: reachable_folder)
@@ -418,6 +419,25 @@ class DescribeTests(unittest.TestCase):
         base = dict(returncode=0, signal_name=None, limits_hit=[], stdout="", stderr="", output_truncated=False,
                     wall_seconds=0, cpu_seconds=0, isolation="test")
         return RunResult(**{**base, **fields})
+
+    def test_the_disk_limit_sees_files_deeper_than_python_recurses_and_than_path_max(self):
+        # The deep-folders fixture nests 1,200 folders; os.fwalk, which the check once used,
+        # ended that grading with RecursionError. Here 1,200 folders of 200-letter names
+        # (a 240 KB path, 60 times PATH_MAX), made through descriptors, and 3 MiB at the bottom.
+        top = Path(tempfile.mkdtemp(prefix="caustic-deep-", dir=WORK))
+        self.addCleanup(subprocess.run, ["rm", "-rf", "--", str(top)], check=False)
+        folder = os.open(top, os.O_RDONLY | os.O_DIRECTORY)
+        for _ in range(1200):
+            os.mkdir("d" * 200, dir_fd=folder)
+            deeper = os.open("d" * 200, os.O_RDONLY | os.O_DIRECTORY, dir_fd=folder)
+            os.close(folder)
+            folder = deeper
+        data = os.open("bottom.bin", os.O_WRONLY | os.O_CREAT, 0o600, dir_fd=folder)
+        os.write(data, b"x" * (3 << 20))
+        os.close(data)
+        os.close(folder)
+        self.assertGreaterEqual(sandbox_watch.disk_usage(top), 3 << 20)
+        self.assertEqual(sandbox_watch.disk_usage(top / "not-there"), 0)
 
     def test_a_process_named_like_a_zombie_is_not_one(self):
         # "x) Z daemon" once hid a daemon from the user mode's kill: the state follows the last ")".
