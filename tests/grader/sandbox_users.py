@@ -200,18 +200,42 @@ def remove_user_ipc(uid: int) -> None:
 
 
 def give(path: Path, uid: int, gid: int) -> None:
-    """chown -R without following links, skipping hard links (they may name a file not ours)."""
+    """chown -R without following links, skipping hard links (they may name a file not ours).
+    Each folder is opened through its parent's descriptor (O_NOFOLLOW), never by a path that a
+    program still running could turn into a link; a loop, not os.fwalk, which recurses (a run
+    may nest folders deeper than Python recurses: the deep-folders fixture). A folder the grader
+    cannot open (past its descriptor limit, say) keeps its owner: it is the submission's own."""
     os.chown(path, uid, gid, follow_symlinks=False)
     os.chmod(path, 0o700)
-    for _, dirs, files, dir_fd in os.fwalk(path, follow_symlinks=False):
-        for name in dirs + files:
-            try:
-                info = os.stat(name, dir_fd=dir_fd, follow_symlinks=False)
-                if info.st_uid == uid or (not stat.S_ISDIR(info.st_mode) and info.st_nlink > 1):
-                    continue
-                os.chown(name, uid, gid, dir_fd=dir_fd, follow_symlinks=False)
-            except OSError:
-                pass
+    try:
+        top = os.open(path, os.O_RDONLY | os.O_DIRECTORY | os.O_NOFOLLOW)
+    except OSError:
+        return
+    stack = [(top, iter(_names(top)))]
+    while stack:
+        folder, names = stack[-1]
+        name = next(names, None)
+        if name is None:
+            os.close(folder)
+            stack.pop()
+            continue
+        try:
+            info = os.stat(name, dir_fd=folder, follow_symlinks=False)
+            if info.st_uid != uid and (stat.S_ISDIR(info.st_mode) or info.st_nlink == 1):
+                os.chown(name, uid, gid, dir_fd=folder, follow_symlinks=False)
+            if stat.S_ISDIR(info.st_mode):
+                inner = os.open(name, os.O_RDONLY | os.O_DIRECTORY | os.O_NOFOLLOW, dir_fd=folder)
+                stack.append((inner, iter(_names(inner))))
+        except OSError:
+            pass
+
+
+def _names(folder: int) -> list:
+    """The entries of an open folder; none when it cannot be read."""
+    try:
+        return os.listdir(folder)
+    except OSError:
+        return []
 
 
 def unreachable(path: Path, uid: int, gid: int, write: bool = False) -> str | None:

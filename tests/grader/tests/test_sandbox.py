@@ -420,24 +420,45 @@ class DescribeTests(unittest.TestCase):
                     wall_seconds=0, cpu_seconds=0, isolation="test")
         return RunResult(**{**base, **fields})
 
-    def test_the_disk_limit_sees_files_deeper_than_python_recurses_and_than_path_max(self):
-        # The deep-folders fixture nests 1,200 folders; os.fwalk, which the check once used,
-        # ended that grading with RecursionError. Here 1,200 folders of 200-letter names
-        # (a 240 KB path, 60 times PATH_MAX), made through descriptors, and 3 MiB at the bottom.
+    def nested_folders(self, depth: int, name: str) -> tuple[Path, int]:
+        """A folder holding `depth` nested folders called `name`, made through descriptors (the
+        path may pass PATH_MAX), removed after the test; returns it and the deepest one, open."""
         top = Path(tempfile.mkdtemp(prefix="caustic-deep-", dir=WORK))
         self.addCleanup(subprocess.run, ["rm", "-rf", "--", str(top)], check=False)
         folder = os.open(top, os.O_RDONLY | os.O_DIRECTORY)
-        for _ in range(1200):
-            os.mkdir("d" * 200, dir_fd=folder)
-            deeper = os.open("d" * 200, os.O_RDONLY | os.O_DIRECTORY, dir_fd=folder)
+        for _ in range(depth):
+            os.mkdir(name, dir_fd=folder)
+            deeper = os.open(name, os.O_RDONLY | os.O_DIRECTORY, dir_fd=folder)
             os.close(folder)
             folder = deeper
-        data = os.open("bottom.bin", os.O_WRONLY | os.O_CREAT, 0o600, dir_fd=folder)
+        return top, folder
+
+    def test_the_disk_limit_sees_files_deeper_than_python_recurses_and_than_path_max(self):
+        # The deep-folders fixture nests 1,200 folders; os.fwalk, which the check once used,
+        # ended that grading with RecursionError. Here 1,200 folders of 200-letter names
+        # (a 240 KB path, 60 times PATH_MAX), and 3 MiB at the bottom.
+        top, bottom = self.nested_folders(1200, "d" * 200)
+        data = os.open("bottom.bin", os.O_WRONLY | os.O_CREAT, 0o600, dir_fd=bottom)
         os.write(data, b"x" * (3 << 20))
         os.close(data)
-        os.close(folder)
+        os.close(bottom)
         self.assertGreaterEqual(sandbox_watch.disk_usage(top), 3 << 20)
         self.assertEqual(sandbox_watch.disk_usage(top / "not-there"), 0)
+
+    def test_a_scratch_of_1200_nested_folders_is_given_to_the_sandbox_user_but_not_a_hard_link(self):
+        # give() (sandbox_users.py) once walked with os.fwalk too: RecursionError in a batch.
+        if not ROOT:
+            self.skipTest("only root can give a folder to another user")
+        top, bottom = self.nested_folders(1200, "d")
+        os.close(os.open("bottom.txt", os.O_WRONLY | os.O_CREAT, 0o600, dir_fd=bottom))
+        (top / "linked.txt").write_text("a file that another name also holds")
+        os.link(top / "linked.txt", top / "second-name.txt")
+        uid = 54321
+        sandbox_users.give(top, uid, uid)
+        self.assertEqual(os.stat("bottom.txt", dir_fd=bottom).st_uid, uid)
+        self.assertEqual(os.stat(bottom).st_uid, uid)
+        os.close(bottom)
+        self.assertEqual((top / "linked.txt").stat().st_uid, 0)
 
     def test_a_process_named_like_a_zombie_is_not_one(self):
         # "x) Z daemon" once hid a daemon from the user mode's kill: the state follows the last ")".
