@@ -8,9 +8,9 @@
 Exit status 0 when grading completed, whatever the score; 2 for a usage error; 3 when the
 grader itself cannot run (bad manifest, stale reference, missing build) or was interrupted
 (a step killed from outside twice) or stopped (SIGTERM or Ctrl-C: the scratch folder is
-removed, and results.json then says the grading is not complete): one line says why. With --batch, 3 when any submission's grading was interrupted (its row in
-summary.csv says so; the others are graded). With --require-full-score, 1 when a submission
-lost points.
+removed, and results.json then says the grading is not complete): one line says why. With
+--batch, 3 when any submission's grading was interrupted (its row in summary.csv says so;
+the others are graded). With --require-full-score, 1 when a submission lost points.
 """
 from __future__ import annotations
 
