@@ -59,8 +59,8 @@ from sandbox_cgroup import RunGroups
 from sandbox_users import SandboxError, acquire_slot, clear_leftovers, give, kill_user, release_slot, unreachable
 from sandbox_watch import OUTPUT_STOP_FACTOR, Outcome, Watch, kill_now, read_all, signal_text, size_text
 
-__all__ = ["GraderInterrupted", "GraderStopped", "Limits", "Mount", "RunResult", "Sandbox", "SandboxError", "protect", "read_output",
-           "OUTPUT_STOP_FACTOR"]
+__all__ = ["GraderInterrupted", "GraderStopped", "Limits", "Mount", "RunResult", "Sandbox", "SandboxError", "protect",
+           "read_output", "OUTPUT_STOP_FACTOR"]
 
 
 class GraderInterrupted(SandboxError):

@@ -152,7 +152,8 @@ def main():
             zs = [abs(z) for z in first["z"]]
             failures_by_seed.setdefault(seed, []).append(case.id) if not verdict.passed else None
             second = comparisons[1].get("confirmation", {}) if len(comparisons) > 1 else {}
-            rows.append({"seed": seed, "case": case.id, "render": case.render.id, "passed": verdict.passed, "firstPassed": first["passed"],
+            rows.append({"seed": seed, "case": case.id, "render": case.render.id, "passed": verdict.passed,
+                         "firstPassed": first["passed"],
                          "maxAbsZ": round(max(zs), 3), "criticalZ": round(first["criticalZ"], 3), "tests": len(zs),
                          "above3": sum(z > 3 for z in zs), "above4": sum(z > 4 for z in zs),
                          "abovecritical": sum(z > first["criticalZ"] for z in zs),
