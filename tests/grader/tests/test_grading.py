@@ -98,14 +98,19 @@ class ReferenceTests(unittest.TestCase):
                                 capture_output=True, text=True, timeout=1200)
         self.assertEqual(result.returncode, 0, result.stderr)
         checked = load(check_out)
+        self.assertEqual([t["name"] for t in checked["tests"] if t["status"] != "passed"], [],
+                         f"the self-check failed the reference with seed {seed}")
         visible = [t for t in document["tests"] if t["visibility"] == "visible" and "seed" in t["extra_data"]]
         self.assertEqual(len(checked["tests"]), len(visible))
         for case_dir in (check_out / "cases").iterdir():
             mine = json.loads((case_dir / "comparison.json").read_text())
             graders = json.loads((out / "cases" / case_dir.name / "comparison.json").read_text())
-            self.assertEqual(mine["passed"], graders["passed"])
             if case_dir.name not in on_variant:
+                self.assertEqual(mine["passed"], graders["passed"])
                 self.assertEqual(mine["z"], graders["z"], f"{case_dir.name}: the self-check and the grader disagree")
+            # On a variant the two first renders are of different scenes: either may be rejected
+            # alone (A2.6-cornell-spheres' glass silhouette, 2 in 400, tests/docs/grader.md), and
+            # only the verdict after the confirmation must agree.
             # Both look for copies of the reference at the manifest's floor, and a render is far above it.
             for comparison in (mine, graders):
                 self.assertEqual(comparison["replayFloor"], manifest_floor(), case_dir.name)
