@@ -148,11 +148,11 @@ endforeach()
 set_tests_properties("grader: the reference is linked, never compiled with or in view of a submission (ProjectTests)"
                      "grader: the reference is linked, never compiled with or in view of a submission (PairingTests)"
                      PROPERTIES LABELS "unit;grader" TIMEOUT 60)
-# A batch row of an interrupted grading: no score, NOT COMPLETE, the batch exits 3 (stand-in gradings).
-add_test(NAME "grader: a batch records an interrupted grading as not complete, never as a score"
-  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_batch_rows.py")
-set_tests_properties("grader: a batch records an interrupted grading as not complete, never as a score"
-                     PROPERTIES LABELS "unit;grader")
+# A batch row of an interrupted grading: no score, NOT COMPLETE, the batch exits 3; a batch told
+# to stop passes it on to its gradings and starts no other (stand-in gradings, 2 s).
+set(name "grader: a batch records an interrupted or stopped grading as not complete, never as a score")
+add_test(NAME "${name}" COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_batch_rows.py")
+set_tests_properties("${name}" PROPERTIES LABELS "unit;grader")
 # The fairness study resumes only rows of the render each case is judged on now (hand-written rows).
 set(name "grader: the fairness study resumes a run only with rows of the renders its cases are judged on now")
 add_test(NAME "${name}" COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_fairness_resume.py")

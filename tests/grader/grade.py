@@ -10,7 +10,8 @@ grader itself cannot run (bad manifest, stale reference, missing build) or was i
 (a step killed from outside twice) or stopped (SIGTERM or Ctrl-C: the scratch folder is
 removed, and results.json then says the grading is not complete): one line says why. With
 --batch, 3 when any submission's grading was interrupted (its row in summary.csv says so;
-the others are graded). With --require-full-score, 1 when a submission lost points.
+the others are graded) or the batch was stopped (it passes the signal on to its gradings).
+With --require-full-score, 1 when a submission lost points.
 """
 from __future__ import annotations
 
@@ -88,8 +89,15 @@ def load_toolchain(path: pathlib.Path) -> dict:
     return toolchain
 
 
+_stopped_by: list = []
+
+
 def _stop(number, frame):
-    raise GraderStopped(f"it was sent {signal.Signals(number).name}")
+    # Once only: a second signal (Ctrl-C reaches a batch's gradings both from the terminal and
+    # from the batch, which passes it on) would cut short the clean-up the first one started.
+    if not _stopped_by:
+        _stopped_by.append(signal.Signals(number).name)
+        raise GraderStopped(f"it was sent {_stopped_by[0]}")
 
 
 def main(argv=None) -> int:
