@@ -19,7 +19,6 @@ import argparse
 import json
 import os
 import pathlib
-import signal
 import sys
 
 HERE = pathlib.Path(__file__).resolve().parent
@@ -28,7 +27,9 @@ sys.path.insert(0, str(HERE.parents[1] / "skeleton" / "grading"))
 
 from casework import manifest as manifest_module, reference_files  # noqa: E402
 import references  # noqa: E402
-from sandbox import GraderInterrupted, GraderStopped  # noqa: E402
+from sandbox import GraderInterrupted  # noqa: E402
+import stop_signals  # noqa: E402
+from stop_signals import GraderStopped  # noqa: E402
 
 EXIT_GRADER_CANNOT_RUN = 3
 
@@ -89,17 +90,6 @@ def load_toolchain(path: pathlib.Path) -> dict:
     return toolchain
 
 
-_stopped_by: list = []
-
-
-def _stop(number, frame):
-    # Once only: a second signal (Ctrl-C reaches a batch's gradings both from the terminal and
-    # from the batch, which passes it on) would cut short the clean-up the first one started.
-    if not _stopped_by:
-        _stopped_by.append(signal.Signals(number).name)
-        raise GraderStopped(f"it was sent {_stopped_by[0]}")
-
-
 def main(argv=None) -> int:
     arguments = parse_arguments(argv if argv is not None else sys.argv[1:])
     try:
@@ -117,8 +107,7 @@ def main(argv=None) -> int:
             return batch.grade_batch(toolchain, manifest, arguments, seed)
         # SIGTERM (a job scheduler, `timeout`, a machine shutting down) would otherwise end
         # Python at once and leave the scratch folder, builds and renders, in the temp folder.
-        for number in (signal.SIGTERM, signal.SIGINT):
-            signal.signal(number, _stop)
+        stop_signals.stop_when_told()
         results = grading_run.grade_submission(toolchain, manifest, arguments.submission, arguments.out, seed,
                                                arguments)
         if arguments.require_full_score and results["score"] < results["max_score"]:

@@ -26,7 +26,9 @@ import submission_build
 import unit_tests
 from cpu_quota import usable_cpus
 from private_paths import private_paths
-from sandbox import GraderInterrupted, GraderStopped, Limits, Mount, Sandbox, read_output
+from sandbox import GraderInterrupted, Limits, Mount, Sandbox, read_output
+import stop_signals
+from stop_signals import GraderStopped
 from submission_files import remove_tree
 
 RENDER_OUTPUT_BYTES = 64 << 10
@@ -325,6 +327,7 @@ def grade_submission(toolchain: dict, manifest, submission_name: str, out: pathl
             save()
         results.complete = True
         save()
+        stop_signals.grading_complete()  # a stop from here on would only leave the scratch folder
     except (GraderInterrupted, GraderStopped) as error:
         # Something outside the sandbox killed a step twice (sandbox.py), or the grader was told
         # to stop: no verdict on the submission can come from that. What was graded stays,

@@ -59,18 +59,12 @@ from sandbox_cgroup import RunGroups
 from sandbox_users import SandboxError, acquire_slot, clear_leftovers, give, kill_user, release_slot, unreachable
 from sandbox_watch import OUTPUT_STOP_FACTOR, Outcome, Watch, kill_now, read_all, signal_text, size_text
 
-__all__ = ["GraderInterrupted", "GraderStopped", "Limits", "Mount", "RunResult", "Sandbox", "SandboxError", "protect",
+__all__ = ["GraderInterrupted", "Limits", "Mount", "RunResult", "Sandbox", "SandboxError", "protect",
            "read_output", "OUTPUT_STOP_FACTOR"]
 
 
 class GraderInterrupted(SandboxError):
     """A run was ended from outside twice (Sandbox.run): the grader's fault, not the submission's."""
-
-
-class GraderStopped(BaseException):
-    """The grader itself was told to stop (SIGTERM, Ctrl-C; grade.py turns both into this). A
-    BaseException, as KeyboardInterrupt is, so that no `except Exception` around a step can take
-    it for something the submission did: it ends the grading, and runs every clean-up on its way."""
 
 
 class _NotStarted(SandboxError):

@@ -24,8 +24,8 @@ from unittest import mock
 
 import project_paths  # noqa: E402  (puts the grader and casework on sys.path)
 import batch  # noqa: E402
-import grade  # noqa: E402
-from sandbox import GraderStopped  # noqa: E402
+import stop_signals  # noqa: E402
+from stop_signals import GraderStopped  # noqa: E402
 
 STAND_IN = pathlib.Path(__file__).resolve().parent / "stand_in_grade.py"
 ARGUMENTS = dict(shard=None, jobs=2, quiet=True, toolchain="toolchain.json", assignment="assignment",
@@ -129,11 +129,22 @@ class BatchRowTests(unittest.TestCase):
 
 
 class StopHandlerTests(unittest.TestCase):
+    """stop_signals' handler, called as the signal would call it."""
+
+    def setUp(self):
+        previous = {number: signal.getsignal(number) for number in (signal.SIGTERM, signal.SIGINT)}
+        self.addCleanup(lambda: [signal.signal(number, handler) for number, handler in previous.items()])
+        stop_signals.stop_when_told()
+        self.handler = signal.getsignal(signal.SIGTERM)
+
     def test_a_second_signal_never_cuts_the_first_ones_clean_up(self):
-        self.addCleanup(grade._stopped_by.clear)
         with self.assertRaisesRegex(GraderStopped, "it was sent SIGTERM"):
-            grade._stop(signal.SIGTERM, None)
-        self.assertIsNone(grade._stop(signal.SIGINT, None))  # the clean-up goes on
+            self.handler(signal.SIGTERM, None)
+        self.assertIsNone(self.handler(signal.SIGINT, None))  # the clean-up goes on
+
+    def test_a_signal_after_the_grading_is_complete_leaves_the_grade_as_it_is(self):
+        stop_signals.grading_complete()
+        self.assertIsNone(self.handler(signal.SIGTERM, None))
 
 
 if __name__ == "__main__":

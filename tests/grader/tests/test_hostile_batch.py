@@ -13,9 +13,9 @@ the fixtures that only snoop score full marks. A folder that is not there cannot
 batch: test_grading.py RobustnessTests grades that one alone. It prints the batch's wall
 seconds and the grader's peak memory (measure/sitecustomize.py records every grade.py
 process's getrusage), and writes WORK/outcome.md: a row per submission for tests/docs/.
-Heavy: about 100 CPU-seconds per submission (a build, 17 renders, 11 unit-test cases), and
-the infinite loop waits out its wall limits; measured: 39 minutes for the 18 on 2 shared
-cores (tests/docs/hostile-submissions.md). Run it niced on a shared machine.
+Heavy: about 110 CPU-seconds per submission (a build, 31 image cases, 11 unit-test cases), and
+the infinite loop waits out its wall limits; measured: 27 minutes for the 22 on 2 cores
+(tests/docs/hostile-submissions.md). Run it niced on a shared machine.
 """
 from __future__ import annotations
 
