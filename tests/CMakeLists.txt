@@ -130,7 +130,11 @@ add_custom_target(reference-images
 
 add_executable(photon-map-benchmark benchmark/photon_map_benchmark.cpp)
 target_link_libraries(photon-map-benchmark PRIVATE reference-objects Boost::headers)
-target_compile_definitions(photon-map-benchmark PRIVATE CAUSTIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Boost 1.74's Geometry (Debian 12, Ubuntu 22.04) includes Boost's own deprecated
+# boost/detail/no_exceptions_support.hpp, which prints a "#pragma message" note in every build;
+# BOOST_ALLOW_DEPRECATED_HEADERS is Boost's switch for that note alone (later Boosts need none).
+target_compile_definitions(photon-map-benchmark PRIVATE CAUSTIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                        BOOST_ALLOW_DEPRECATED_HEADERS)
 set_target_properties(photon-map-benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
 # ---- Style: every C++ file follows the checked-in .clang-format -------------------------
