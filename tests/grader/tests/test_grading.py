@@ -235,6 +235,18 @@ def private_temp(test: unittest.TestCase) -> dict:
     return dict(os.environ, TMPDIR=str(folder))
 
 
+def processes_naming(folder: pathlib.Path) -> list:
+    """The pids of this machine's processes with `folder` in their command line (no procps needed)."""
+    pids = []
+    for entry in pathlib.Path("/proc").iterdir():
+        try:
+            if entry.name.isdigit() and os.fsencode(folder) in (entry / "cmdline").read_bytes():
+                pids.append(int(entry.name))
+        except OSError:
+            pass  # ended while we looked
+    return pids
+
+
 class RobustnessTests(unittest.TestCase):
     def test_results_json_is_valid_after_the_grader_is_killed(self):
         out = fresh("killed")
@@ -286,6 +298,35 @@ class RobustnessTests(unittest.TestCase):
         self.assertTrue(document["output"].startswith("NOT COMPLETE: the grader was interrupted (it was sent SIGTERM)"),
                         document["output"][:200])
         self.assertEqual(list(pathlib.Path(environment["TMPDIR"]).iterdir()), [], "the scratch folder was left")
+
+    def test_a_batch_sent_sigterm_stops_its_grading_starts_no_other_and_leaves_nothing_running(self):
+        # The stand-in tests (test_batch_rows.py) cover the batch's logic; this one, real
+        # gradings: the first stopped during its A1.1 render, the second never started.
+        root = fresh("terminated-batch")
+        for name in ("alice", "bob"):
+            shutil.copytree(ROOT / "reference", root / "in" / name)
+        environment = private_temp(self)
+        out = root / "out"
+        process = subprocess.Popen([str(BUILD / "bin" / "grade"), "--assignment", str(ASSIGNMENT), "--batch",
+                                    str(root / "in"), "--out", str(out), "--jobs", "1", "--quiet", "--cases",
+                                    "A1.1-diffuse-box"], stderr=subprocess.PIPE, text=True, env=environment)
+        deadline = time.monotonic() + 600
+        while time.monotonic() < deadline and process.poll() is None and not (out / "alice" / "results.json").exists():
+            time.sleep(0.05)
+        self.assertIsNone(process.poll(), "the batch ended before it could be stopped")
+        process.send_signal(signal.SIGTERM)  # to the batch alone: it must pass it on
+        stderr = process.communicate(timeout=120)[1]
+        self.assertEqual(process.returncode, 3, stderr)
+        self.assertIn("grade: the batch was stopped (SIGTERM)", stderr)
+        with open(out / "summary.csv", newline="") as summary:
+            rows = {row["name"]: row for row in csv.DictReader(summary)}
+        self.assertEqual(rows["alice"]["notes"], "NOT COMPLETE, grade it again: it was sent SIGTERM")
+        self.assertEqual(rows["bob"]["notes"], "NOT GRADED: the batch was stopped (SIGTERM) before this submission "
+                                               "started; grade it again")
+        self.assertEqual([rows[name]["score"] for name in ("alice", "bob")], ["", ""])
+        self.assertFalse(load(out / "alice")["extra_data"]["complete"])
+        self.assertEqual(list(pathlib.Path(environment["TMPDIR"]).iterdir()), [], "a scratch folder was left")
+        self.assertEqual(processes_naming(root / "in"), [], "a grading of the batch still runs")
 
     def test_batch_grades_every_folder_and_writes_a_summary(self):
         batch = fresh("batch")
