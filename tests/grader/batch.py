@@ -57,7 +57,7 @@ class _Gradings:
             process = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
             self._running.add(process)
         if self.stopped_by:
-            process.send_signal(signal.Signals[self.stopped_by])  # a second one is harmless (grade.py)
+            process.send_signal(signal.Signals[self.stopped_by])  # a second one is harmless (stop_signals.py)
         return process
 
     def finished(self, process: subprocess.Popen):
@@ -92,26 +92,25 @@ def _one(arguments, folder: pathlib.Path, seed: int, out: pathlib.Path, gradings
         stdout, stderr = process.communicate()
     finally:
         gradings.finished(process)
-    result = subprocess.CompletedProcess(argv, process.returncode, stdout, stderr)
     row = {"name": folder.name, "seconds": round(time.monotonic() - start, 1)}
     try:
         document = json.loads((out / "results.json").read_text())
     except (OSError, json.JSONDecodeError):
         document = None
-    lines = (result.stderr or result.stdout).strip().splitlines()
+    lines = (stderr or stdout).strip().splitlines()
     last_words = lines[-1] if lines else ""
     if document is not None and not document["extra_data"].get("complete", True):
         # Interrupted (or the grader died): what it graded is no grade. Never a row that reads as one.
         row.update(score="", max="", incomplete=True,
                    notes=f"NOT COMPLETE, grade it again: {document['extra_data'].get('interrupted') or last_words}")
         return row
-    if gradings.stopped_by and (document is None or result.returncode not in (0, 1)):
+    if gradings.stopped_by and (document is None or process.returncode not in (0, 1)):
         # Ended by the signal passed on before its own handler was in place: not its fault.
         row.update(score="", max="", incomplete=True,
                    notes=f"NOT COMPLETE, grade it again: the batch was stopped ({gradings.stopped_by})")
         return row
-    if document is None or result.returncode not in (0, 1):
-        row.update(score=0, max="", notes=f"the grader failed on this submission (exit {result.returncode}): "
+    if document is None or process.returncode not in (0, 1):
+        row.update(score=0, max="", notes=f"the grader failed on this submission (exit {process.returncode}): "
                    f"{last_words}")
         return row
     row.update(score=document["score"], max=document["extra_data"]["max_score"])

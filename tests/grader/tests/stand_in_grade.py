@@ -5,7 +5,7 @@ on the submission folder's name:
 
     interrupted-*   results.json NOT COMPLETE (a step ended from outside twice), exit 3
     crash-*         no results.json, exit 1 (as a Python traceback does)
-    *-slow          writes its pid to OUT/pid and waits; SIGTERM or Ctrl-C (once, as grade.py)
+    *-slow          writes its pid to OUT/pid and waits; SIGTERM or Ctrl-C (once, as stop_signals.py)
                     makes it write results.json NOT COMPLETE ("it was sent SIGTERM") and exit 3
     anything else   a complete grading, 6 of 6, exit 0
 """
@@ -34,7 +34,7 @@ stopped = []
 
 
 def stop(number, frame):
-    if not stopped:  # once only, as grade.py's handler
+    if not stopped:  # once only, as stop_signals.py's handler
         stopped.append(signal.Signals(number).name)
 
 

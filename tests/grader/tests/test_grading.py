@@ -26,6 +26,7 @@ import time
 import unittest
 
 import project_paths  # noqa: E402  (puts the grader and casework on sys.path)
+from running_processes import processes_naming  # noqa: E402
 ROOT = project_paths.ROOT
 ASSIGNMENT = ROOT / "assignments" / "monte-carlo"
 BUILD: pathlib.Path
@@ -233,18 +234,6 @@ def private_temp(test: unittest.TestCase) -> dict:
     folder.chmod(0o711)
     test.addCleanup(subprocess.run, ["rm", "-rf", str(folder)], check=False)
     return dict(os.environ, TMPDIR=str(folder))
-
-
-def processes_naming(folder: pathlib.Path) -> list:
-    """The pids of this machine's processes with `folder` in their command line (no procps needed)."""
-    pids = []
-    for entry in pathlib.Path("/proc").iterdir():
-        try:
-            if entry.name.isdigit() and os.fsencode(folder) in (entry / "cmdline").read_bytes():
-                pids.append(int(entry.name))
-        except OSError:
-            pass  # ended while we looked
-    return pids
 
 
 class RobustnessTests(unittest.TestCase):

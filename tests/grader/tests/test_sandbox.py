@@ -30,6 +30,7 @@ from private_paths import private_paths  # noqa: E402
 from sandbox_users import reachable_folder  # noqa: E402
 import sandbox as sandbox_module  # noqa: E402
 import sandbox_cgroup  # noqa: E402
+from running_processes import processes_naming  # noqa: E402
 import sandbox_users  # noqa: E402
 import sandbox_watch  # noqa: E402
 
@@ -38,18 +39,6 @@ WORK = None  # --work: the build tree's folder for these tests (a test writes on
 ROOT = os.geteuid() == 0
 FAST = Limits(cpu_seconds=5, wall_seconds=10, memory_bytes=1 << 30, output_bytes=64 << 10, file_bytes=1 << 20,
               processes=64)
-
-
-def survivors(token: str) -> list[int]:
-    """Processes whose command line carries `token`."""
-    found = []
-    for name in os.listdir("/proc"):
-        try:
-            if name.isdigit() and token.encode() in Path(f"/proc/{name}/cmdline").read_bytes():
-                found.append(int(name))
-        except OSError:
-            pass
-    return found
 
 
 class ModeTests:
@@ -84,10 +73,10 @@ class ModeTests:
 
     def assertNoSurvivors(self, token):
         for _ in range(50):  # a killed process may take a moment to leave /proc
-            if not survivors(token):
+            if not processes_naming(token):
                 return
             time.sleep(0.02)
-        self.fail(f"processes survived the run: {survivors(token)}")
+        self.fail(f"processes survived the run: {processes_naming(token)}")
 
     # -- a normal run, crashes --------------------------------------------------------------
     def test_a_normal_build_and_run(self):
@@ -213,7 +202,7 @@ class ModeTests:
         busy.start()
         try:
             time.sleep(1.5)  # its children are spinning
-            self.assertGreaterEqual(len(survivors(token)), 40)
+            self.assertGreaterEqual(len(processes_naming(token)), 40)
             start = time.monotonic()
             work = self.run_program("cpu-work", 0.5)
             seconds = time.monotonic() - start
@@ -255,7 +244,7 @@ class ModeTests:
         self.assertEqual(result.returncode, 0)
         time.sleep(0.2)
         self.assertIsNone(neighbour.poll(), "the run's end killed a process of the same uid outside it")
-        self.assertEqual(survivors(token), [neighbour.pid])
+        self.assertEqual(processes_naming(token), [neighbour.pid])
 
     # -- what it may see and touch ----------------------------------------------------------
     def test_a_protected_file_cannot_be_read(self):
